@@ -1,0 +1,352 @@
+"""YAML net files: human-editable, versioned, lossless.
+
+Layout (version 1)::
+
+    ens3-net: 1
+    name: oscillator
+    description: two-neuron oscillator of the thesis (Fig. 12)
+    neurons:
+    - {id: 1, role: input, label: TC-angle}
+    - {id: 8, role: hidden, bias: 0.0}
+    synapses:
+    - {from: 8, to: 8, weight: 1.4}
+    - {from: TC-angle, to: 8, weight: -0.5, delay: 2}
+
+One line per neuron and per synapse, so deleting a line deletes exactly that element.
+Keys left out take their defaults (role hidden, bias 0, transfer tanh, delay 0,
+protected false). ``from``/``to`` take an id or a unique label. Floats are written with
+``repr`` precision, so save -> load gives an equal :class:`~nets.model.Net`.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from nets.errors import InputError, problems_error
+from nets.model import Net, Neuron, Synapse, neuron_problems, synapse_problems
+from nets.yamlio import line_of, parse_yaml, suggest
+
+FORMAT_KEY = "ens3-net"
+FORMAT_VERSION = 1
+TOP_KEYS = (FORMAT_KEY, "name", "description", "meta", "neurons", "synapses")
+NEURON_KEYS = ("id", "role", "label", "bias", "transfer", "protected")
+SYNAPSE_KEYS = ("from", "to", "weight", "delay", "protected")
+
+
+# ---- writing ---------------------------------------------------------------------------
+def net_to_dict(net: Net) -> dict[str, Any]:
+    """Plain data for a net, omitting keys that hold their default value."""
+    neurons = []
+    for n in net.neurons:
+        entry: dict[str, Any] = {"id": n.id, "role": n.role}
+        if n.label:
+            entry["label"] = n.label
+        if n.role != "input":
+            if n.bias != 0.0:
+                entry["bias"] = float(n.bias)
+            if n.transfer != "tanh":
+                entry["transfer"] = n.transfer
+        if n.protected:
+            entry["protected"] = True
+        neurons.append(entry)
+    synapses = []
+    for s in net.synapses:
+        entry = {"from": s.source, "to": s.target, "weight": float(s.weight)}
+        if s.delay:
+            entry["delay"] = s.delay
+        if s.protected:
+            entry["protected"] = True
+        synapses.append(entry)
+    data: dict[str, Any] = {FORMAT_KEY: FORMAT_VERSION}
+    if net.name:
+        data["name"] = net.name
+    if net.description:
+        data["description"] = net.description
+    if net.meta:
+        data["meta"] = _plain(net.meta)
+    data["neurons"] = neurons
+    data["synapses"] = synapses
+    return data
+
+
+def dumps_net(net: Net) -> str:
+    """The YAML text of a net: header block, then one flow-style line per element."""
+    data = net_to_dict(net)
+    header = {k: v for k, v in data.items() if k not in ("neurons", "synapses")}
+    lines = [yaml.safe_dump(header, sort_keys=False, allow_unicode=True, width=100).rstrip()]
+    for section in ("neurons", "synapses"):
+        items = data[section]
+        if not items:
+            lines.append(f"{section}: []")
+            continue
+        lines.append(f"{section}:")
+        for item in items:
+            flow = yaml.safe_dump(item, default_flow_style=True, sort_keys=False, width=10**6)
+            lines.append(f"- {flow.strip()}")
+    return "\n".join(lines) + "\n"
+
+
+def save_net(net: Net, path: str | Path) -> Path:
+    """Write a net file atomically (temporary file, then rename)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_atomic(path, dumps_net(net))
+    return path
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Write text to ``path`` so readers see either the old or the complete new file."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+# ---- reading ---------------------------------------------------------------------------
+def check_net_text(text: str, source: str | Path = "<string>") -> tuple[Net | None, list[InputError]]:
+    """Parse and validate net YAML; return the net (if valid) and every problem found."""
+    data = parse_yaml(text, source)
+    problems: list[InputError] = []
+
+    def problem(message: str, line: int | None, key: str | None = None) -> None:
+        problems.append(InputError(message, file=source, line=line, key=key))
+
+    if not isinstance(data, dict):
+        problem("expected a mapping with 'ens3-net', 'neurons' and 'synapses'", 1)
+        return None, problems
+    for key in data:
+        if key not in TOP_KEYS:
+            problem(f"unknown key{suggest(str(key), TOP_KEYS)}; expected one of "
+                    f"{', '.join(TOP_KEYS)}", line_of(data, key), str(key))
+    version = data.get(FORMAT_KEY)
+    if version is None:
+        problem(f"missing '{FORMAT_KEY}: {FORMAT_VERSION}' (the format version)", 1)
+    elif version != FORMAT_VERSION:
+        problem(f"unsupported format version {version!r}; this ens3 reads version "
+                f"{FORMAT_VERSION}", line_of(data, FORMAT_KEY), FORMAT_KEY)
+    for key in ("name", "description"):
+        if key in data and not isinstance(data[key], str):
+            problem("expected a string", line_of(data, key), key)
+    meta = data.get("meta", {}) or {}
+    if not isinstance(meta, dict):
+        problem("expected a mapping", line_of(data, "meta"), "meta")
+        meta = {}
+
+    neurons, neuron_lines = _read_neurons(data, problem)
+    by_id = {n.id: n for n in neurons}
+    labels: dict[str, list[int]] = {}
+    for n in neurons:
+        if n.label:
+            labels.setdefault(n.label, []).append(n.id)
+    for index, message in neuron_problems(neurons):
+        problem(message, neuron_lines[index], f"neurons[{index}]")
+
+    synapses, synapse_lines = _read_synapses(data, labels, problem)
+    for index, message in synapse_problems(synapses, by_id):
+        problem(message, synapse_lines[index], f"synapses[{index}]")
+
+    if problems:
+        return None, problems
+    net = Net(
+        neurons=tuple(neurons),
+        synapses=tuple(synapses),
+        name=data.get("name", "") or "",
+        description=data.get("description", "") or "",
+        meta=_plain(meta),
+    )
+    return net, []
+
+
+def _read_neurons(data: dict, problem) -> tuple[list[Neuron], list[int | None]]:
+    raw = data.get("neurons")
+    if raw is None:
+        problem("missing 'neurons' list", 1, "neurons")
+        return [], []
+    if not isinstance(raw, list):
+        problem("expected a list of neurons", line_of(data, "neurons"), "neurons")
+        return [], []
+    neurons: list[Neuron] = []
+    lines: list[int | None] = []
+    for index, item in enumerate(raw):
+        line = line_of(raw, index)
+        key = f"neurons[{index}]"
+        if not isinstance(item, dict):
+            problem("expected a mapping like {id: 1, role: input}", line, key)
+            continue
+        if not _known_keys(item, NEURON_KEYS, line, key, problem):
+            continue
+        if "id" not in item:
+            problem("missing 'id'", line, key)
+            continue
+        if "role" not in item:
+            problem("missing 'role' (input, output or hidden)", line, key)
+            continue
+        fields = {"bias": _number, "protected": _flag}
+        values: dict[str, Any] = {}
+        ok = True
+        for name, convert in fields.items():
+            if name in item:
+                try:
+                    values[name] = convert(item[name])
+                except ValueError as err:
+                    problem(f"{name}: {err}", line, key)
+                    ok = False
+        if not ok:
+            continue
+        label = item.get("label", "")
+        neurons.append(
+            Neuron(
+                id=item["id"],
+                role=item["role"],
+                label="" if label is None else label,
+                bias=values.get("bias", 0.0),
+                transfer=item.get("transfer", "tanh"),
+                protected=values.get("protected", False),
+            )
+        )
+        lines.append(line)
+    return neurons, lines
+
+
+def _read_synapses(data: dict, labels: dict[str, list[int]], problem):
+    raw = data.get("synapses", [])
+    if raw is None:
+        raw = []
+    if not isinstance(raw, list):
+        problem("expected a list of synapses", line_of(data, "synapses"), "synapses")
+        return [], []
+    synapses: list[Synapse] = []
+    lines: list[int | None] = []
+    for index, item in enumerate(raw):
+        line = line_of(raw, index)
+        key = f"synapses[{index}]"
+        if not isinstance(item, dict):
+            problem("expected a mapping like {from: 1, to: 5, weight: 0.5}", line, key)
+            continue
+        if not _known_keys(item, SYNAPSE_KEYS, line, key, problem):
+            continue
+        missing = [k for k in ("from", "to", "weight") if k not in item]
+        if missing:
+            problem(f"missing {', '.join(repr(k) for k in missing)}", line, key)
+            continue
+        ok = True
+        ends = []
+        for end in ("from", "to"):
+            ref = item[end]
+            if isinstance(ref, str):
+                ids = labels.get(ref)
+                if not ids:
+                    problem(f"{end}: no neuron labelled {ref!r}{suggest(ref, list(labels))}",
+                            line, key)
+                    ok = False
+                elif len(ids) > 1:
+                    problem(f"{end}: label {ref!r} is ambiguous (neurons "
+                            f"{', '.join(map(str, ids))}); use an id", line, key)
+                    ok = False
+                else:
+                    ends.append(ids[0])
+            elif isinstance(ref, int) and not isinstance(ref, bool):
+                ends.append(ref)
+            else:
+                problem(f"{end}: expected a neuron id or label, got {ref!r}", line, key)
+                ok = False
+        values: dict[str, Any] = {}
+        for name, convert in (("weight", _number), ("delay", _delay), ("protected", _flag)):
+            if name in item:
+                try:
+                    values[name] = convert(item[name])
+                except ValueError as err:
+                    problem(f"{name}: {err}", line, key)
+                    ok = False
+        if not ok:
+            continue
+        synapses.append(Synapse(source=ends[0], target=ends[1], **values))
+        lines.append(line)
+    return synapses, lines
+
+
+def _known_keys(item: dict, allowed: tuple[str, ...], line, key, problem) -> bool:
+    unknown = [k for k in item if k not in allowed]
+    for k in unknown:
+        problem(f"unknown key {k!r}{suggest(str(k), allowed)}; expected one of "
+                f"{', '.join(allowed)}", line, key)
+    return not unknown
+
+
+def _number(value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"expected a number, got {value!r}")
+    if not math.isfinite(value):
+        raise ValueError(f"expected a finite number, got {value!r}")
+    return float(value)
+
+
+def _delay(value: Any) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+        raise ValueError(f"expected an integer >= 0, got {value!r}")
+    return value
+
+
+def _flag(value: Any) -> bool:
+    if not isinstance(value, bool):
+        raise ValueError(f"expected true or false, got {value!r}")
+    return value
+
+
+def loads_net(text: str, source: str | Path = "<string>") -> Net:
+    """Parse net YAML; every problem found is reported in one InputError."""
+    net, problems = check_net_text(text, source)
+    if problems:
+        raise problems_error(problems)
+    assert net is not None
+    return net
+
+
+def load_net(path: str | Path) -> Net:
+    """Read a net file; a missing file or any problem in it raises InputError."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError("net file not found", file=path) from None
+    except (OSError, UnicodeDecodeError) as err:
+        raise InputError(f"cannot read net file: {err}", file=path) from None
+    return loads_net(text, path)
+
+
+def check_net_file(path: str | Path) -> list[InputError]:
+    """Every problem in a net file (empty list when it is valid)."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        return [InputError("net file not found", file=path)]
+    except (OSError, UnicodeDecodeError) as err:
+        return [InputError(f"cannot read net file: {err}", file=path)]
+    try:
+        return check_net_text(text, path)[1]
+    except InputError as err:
+        return [err]
+
+
+def _plain(value: Any) -> Any:
+    """Convert LineDict/LineList/numpy scalars to plain YAML-safe data."""
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if hasattr(value, "item") and callable(value.item):
+        return value.item()
+    return value

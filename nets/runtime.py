@@ -1,0 +1,201 @@
+"""The compiled controller: a fast, stateful runtime for a :class:`~nets.model.Net`.
+
+Update order (ENS3 semantics, synchronous): one call ``step(x)`` with the sensor vector
+``x`` measured at time t
+
+1. sets the outputs of the input neurons to ``x`` (their o(t)),
+2. computes every activation at once, ``a_i(t+1) = b_i + sum_j w_ij o_j(t - d_ij)``,
+   reading outputs from a ring buffer that keeps the last ``max delay + 1`` steps,
+3. applies each neuron's transfer function, ``o_i(t+1) = f_i(a_i(t+1))``,
+4. overrides clamped neurons (stimulation) and silenced neurons (lesion, output 0),
+5. returns the output neurons' o(t+1), in id order: the motor vector.
+
+So a value put on an input at time t (call c) first shows in a neuron k synapses
+downstream at time t + k (the return of call c + k - 1): a chain of k synapses delays a
+signal by k steps, and a synapse with delay d adds d more. Neuron state persists between calls until
+:meth:`CompiledNet.reset`. Weights live in one dense matrix per distinct delay; ``step``
+does one matrix-vector product per distinct delay and no Python loop over synapses.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from nets.errors import InputError
+from nets.model import Net
+from nets.transfer import TRANSFER_FUNCTIONS
+
+
+class CompiledNet:
+    """Stateful runtime of one net, with stimulation (clamp) and lesion (silence) hooks."""
+
+    def __init__(self, net: Net) -> None:
+        self.net = net
+        n = len(net.neurons)
+        index = {neuron.id: i for i, neuron in enumerate(net.neurons)}
+        self._index = index
+        self.input_index = np.array([index[x.id] for x in net.inputs], dtype=np.intp)
+        self.output_index = np.array([index[x.id] for x in net.outputs], dtype=np.intp)
+        self.bias = np.array([neuron.bias for neuron in net.neurons], dtype=float)
+        self.bias[self.input_index] = 0.0
+
+        delays = sorted({s.delay for s in net.synapses}) or [0]
+        self.delays = np.array(delays, dtype=np.intp)
+        self._delay_slot = {d: k for k, d in enumerate(delays)}
+        self._base_weights = np.zeros((len(delays), n, n))
+        for s in net.synapses:
+            self._base_weights[self._delay_slot[s.delay], index[s.target], index[s.source]] = (
+                s.weight
+            )
+        self.weights = self._base_weights.copy()
+        self.history_length = int(self.delays.max()) + 1
+
+        groups: dict[str, list[int]] = {}
+        for i, neuron in enumerate(net.neurons):
+            if neuron.role != "input":
+                groups.setdefault(neuron.transfer, []).append(i)
+        self._all_tanh = set(groups) <= {"tanh"}
+        self._groups = [
+            (TRANSFER_FUNCTIONS[name], np.array(idx, dtype=np.intp)) for name, idx in groups.items()
+        ]
+        self._computed = np.array(sorted(i for _, idx in self._groups for i in idx), dtype=np.intp)
+
+        self._clamped: dict[int, float] = {}
+        self._silenced_neurons: set[int] = set()
+        self._override_index = np.zeros(0, dtype=np.intp)
+        self._override_value = np.zeros(0)
+
+        self._sensors = np.zeros(len(self.input_index))
+        self._activation = np.zeros(n)
+        self._scratch = np.zeros(n)
+        self._new = np.zeros(n)
+        self.history = np.zeros((self.history_length, n))
+        self._now = 0
+        self.steps_taken = 0
+
+    # ---- state ---------------------------------------------------------------------
+    def reset(self, outputs: np.ndarray | None = None) -> None:
+        """Forget all state: outputs (and their history) zero, or set to ``outputs``."""
+        self.history[:] = 0.0 if outputs is None else np.asarray(outputs, dtype=float)
+        self._activation[:] = 0.0
+        self._now = 0
+        self.steps_taken = 0
+        self._apply_overrides(self.history[0])
+
+    @property
+    def outputs(self) -> np.ndarray:
+        """Every neuron's current output o(t), in ``net.neurons`` order (a read-only view)."""
+        view = self.history[self._now]
+        view.flags.writeable = False
+        return view
+
+    @property
+    def activations(self) -> np.ndarray:
+        """Every neuron's last activation a(t), in ``net.neurons`` order (a copy)."""
+        return self._activation.copy()
+
+    def output_of(self, ref: int | str) -> float:
+        """Current output of one neuron, by id or label."""
+        return float(self.history[self._now, self.net.index_of(ref)])
+
+    # ---- the update ----------------------------------------------------------------
+    def step(self, inputs: np.ndarray | list[float] | tuple[float, ...] = ()) -> np.ndarray:
+        """Advance one time step with sensor values ``inputs``; return the motor outputs."""
+        history = self.history
+        now = self._now
+        current = history[now]
+        sensors = self._sensors
+        if len(self.input_index):
+            sensors[:] = inputs
+            current[self.input_index] = sensors
+            if self._override_index.size:
+                self._apply_overrides(current)
+        activation = self._activation
+        if self.history_length == 1:
+            np.dot(self.weights[0], current, out=activation)
+        else:
+            length = self.history_length
+            np.dot(self.weights[0], history[(now - self.delays[0]) % length], out=activation)
+            for k in range(1, len(self.delays)):
+                np.dot(self.weights[k], history[(now - self.delays[k]) % length], out=self._scratch)
+                activation += self._scratch
+        activation += self.bias
+
+        nxt = (now + 1) % self.history_length
+        new = history[nxt]
+        if self._all_tanh:
+            np.tanh(activation, out=new)
+        else:
+            for function, idx in self._groups:
+                new[idx] = function(activation[idx], self._new[idx])
+        if len(self.input_index):
+            new[self.input_index] = sensors
+        if self._override_index.size:
+            self._apply_overrides(new)
+        self._now = nxt
+        self.steps_taken += 1
+        return new[self.output_index]
+
+    # ---- stimulation and lesion -----------------------------------------------------
+    def clamp(self, ref: int | str, value: float | None) -> None:
+        """Hold a neuron's output at ``value`` (stimulation); ``None`` releases it."""
+        i = self._neuron_index(ref)
+        if value is None:
+            self._clamped.pop(i, None)
+        else:
+            self._clamped[i] = float(value)
+        self._rebuild_overrides()
+
+    def silence_neuron(self, ref: int | str, silenced: bool = True) -> None:
+        """Lesion a neuron: its output is 0 and it influences nobody, until un-silenced."""
+        i = self._neuron_index(ref)
+        if silenced:
+            self._silenced_neurons.add(i)
+        else:
+            self._silenced_neurons.discard(i)
+        self._rebuild_overrides()
+
+    def silence_synapse(
+        self, source: int | str, target: int | str, delay: int | None = None, silenced: bool = True
+    ) -> None:
+        """Lesion a synapse (all delays if ``delay`` is None); ``silenced=False`` restores it."""
+        s, t = self._neuron_index(source), self._neuron_index(target)
+        slots = list(self._delay_slot.values()) if delay is None else [self._slot_of(delay)]
+        found = False
+        for k in slots:
+            if self._base_weights[k, t, s] != 0.0:
+                found = True
+            self.weights[k, t, s] = 0.0 if silenced else self._base_weights[k, t, s]
+        if not found:
+            with_delay = "" if delay is None else f" with delay {delay}"
+            raise InputError(f"no synapse {source} -> {target}{with_delay}")
+
+    def restore(self) -> None:
+        """Undo every clamp and lesion (the state of the neurons is kept)."""
+        self.weights[:] = self._base_weights
+        self._clamped.clear()
+        self._silenced_neurons.clear()
+        self._rebuild_overrides()
+
+    def _slot_of(self, delay: int) -> int:
+        if delay not in self._delay_slot:
+            raise InputError(f"no synapse with delay {delay}")
+        return self._delay_slot[delay]
+
+    def _neuron_index(self, ref: int | str) -> int:
+        return self.net.index_of(ref)
+
+    def _rebuild_overrides(self) -> None:
+        values = dict(self._clamped)
+        values.update({i: 0.0 for i in self._silenced_neurons})
+        self._override_index = np.array(sorted(values), dtype=np.intp)
+        self._override_value = np.array([values[i] for i in sorted(values)], dtype=float)
+
+    def _apply_overrides(self, row: np.ndarray) -> None:
+        if self._override_index.size:
+            row[self._override_index] = self._override_value
+
+
+def compile_net(net: Net) -> CompiledNet:
+    """Build the fast runtime for ``net`` (the net itself is left unchanged)."""
+    return CompiledNet(net)
