@@ -18,10 +18,19 @@ from nets.seeds import SEEDS
 
 def add_net_argument(parser: argparse.ArgumentParser, name: str = "net", nargs=None) -> None:
     """The NET argument every command shares: a file or seed:NAME, plus --param."""
-    parser.add_argument(name, nargs=nargs, metavar=name.upper(),
-                        help="net file (YAML) or seed:NAME (see 'ens3 seeds')")
-    parser.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
-                        help="seed parameter (repeatable), e.g. --param b=2.4")
+    parser.add_argument(
+        name,
+        nargs=nargs,
+        metavar=name.upper(),
+        help="net file (YAML) or seed:NAME (see 'ens3 seeds')",
+    )
+    parser.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="seed parameter (repeatable), e.g. --param b=2.4",
+    )
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -42,8 +51,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     run = net_commands.add_parser("run", help="run a net without a simulator, constant inputs")
     add_net_argument(run)
     run.add_argument("--steps", type=int, default=20, help="net updates (default 20)")
-    run.add_argument("--input", action="append", default=[], metavar="ID_OR_LABEL=VALUE",
-                     help="constant value of an input neuron (repeatable; others are 0)")
+    run.add_argument(
+        "--input",
+        action="append",
+        default=[],
+        metavar="ID_OR_LABEL=VALUE",
+        help="constant value of an input neuron (repeatable; others are 0)",
+    )
     run.add_argument("--json", action="store_true", help="print one JSON object")
     run.set_defaults(func=cmd_run)
 
@@ -83,8 +97,10 @@ def cmd_check(args: argparse.Namespace) -> int:
         return 2
     net = resolve_net(args.net, args.param)
     hidden, synapses = net.size
-    print(f"{args.net}: ok ({len(net.inputs)} inputs, {len(net.outputs)} outputs, "
-          f"{hidden} hidden neurons, {synapses} synapses)")
+    print(
+        f"{args.net}: ok ({len(net.inputs)} inputs, {len(net.outputs)} outputs, "
+        f"{hidden} hidden neurons, {synapses} synapses)"
+    )
     return 0
 
 
@@ -100,8 +116,14 @@ def cmd_run(args: argparse.Namespace) -> int:
         controller.step(inputs)
         trace[t] = controller.outputs
     if args.json:
-        print(json.dumps({"steps": args.steps,
-                          "trace": {name: trace[:, i].tolist() for i, name in enumerate(names)}}))
+        print(
+            json.dumps(
+                {
+                    "steps": args.steps,
+                    "trace": {name: trace[:, i].tolist() for i, name in enumerate(names)},
+                }
+            )
+        )
         return 0
     width = max(8, *(len(name) for name in names))
     print("step  " + "  ".join(f"{name:>{width}}" for name in names))
@@ -139,8 +161,10 @@ def format_net(net: Net) -> str:
     lines = []
     title = net.name or "net"
     hidden, synapses = net.size
-    lines.append(f"{title}: {len(net.inputs)} inputs, {len(net.outputs)} outputs, "
-                 f"{hidden} hidden, {synapses} synapses")
+    lines.append(
+        f"{title}: {len(net.inputs)} inputs, {len(net.outputs)} outputs, "
+        f"{hidden} hidden, {synapses} synapses"
+    )
     if net.description:
         lines.append(net.description)
     lines.append("")
@@ -148,16 +172,20 @@ def format_net(net: Net) -> str:
     for n in net.neurons:
         bias = "" if n.role == "input" else f"{n.bias:9.4f}"
         transfer = "" if n.role == "input" else n.transfer
-        lines.append(f"{n.id:>4}  {n.role:<6}  {n.label:<20}  {bias:>9}  {transfer:<8}  "
-                     f"{'yes' if n.protected else ''}")
+        lines.append(
+            f"{n.id:>4}  {n.role:<6}  {n.label:<20}  {bias:>9}  {transfer:<8}  "
+            f"{'yes' if n.protected else ''}"
+        )
     lines.append("")
     if not net.synapses:
         lines.append("no synapses")
     else:
         lines.append(f"{'from':<24}  {'to':<24}  {'weight':>9}  {'delay':>5}  prot")
         for s in net.synapses:
-            lines.append(f"{_end(net, s.source):<24}  {_end(net, s.target):<24}  {s.weight:9.4f}  "
-                         f"{s.delay:>5}  {'yes' if s.protected else ''}")
+            lines.append(
+                f"{_end(net, s.source):<24}  {_end(net, s.target):<24}  {s.weight:9.4f}  "
+                f"{s.delay:>5}  {'yes' if s.protected else ''}"
+            )
     return "\n".join(lines) + "\n"
 
 

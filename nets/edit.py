@@ -78,7 +78,9 @@ def remove_synapse(net: Net, source: int | str, target: int | str, delay: int = 
     return replace(net, synapses=kept)
 
 
-def set_weight(net: Net, source: int | str, target: int | str, weight: float, delay: int = 0) -> Net:
+def set_weight(
+    net: Net, source: int | str, target: int | str, weight: float, delay: int = 0
+) -> Net:
     """Change the weight of an existing synapse."""
     s, t = net.neuron(source).id, net.neuron(target).id
     found = False

@@ -18,8 +18,14 @@ LEG_MOTORS = ("TC-motor", "CTr-motor", "FTi-motor")
 LEG_TYPES = ("fore", "middle", "hind")
 HEXAPOD_LEGS = ("R1", "R2", "R3", "L1", "L2", "L3")
 """Hexapod legs, 1 = front: right fore, middle, hind, then left fore, middle, hind."""
-HEXAPOD_LEG_TYPE = {"R1": "fore", "R2": "middle", "R3": "hind",
-                    "L1": "fore", "L2": "middle", "L3": "hind"}
+HEXAPOD_LEG_TYPE = {
+    "R1": "fore",
+    "R2": "middle",
+    "R3": "hind",
+    "L1": "fore",
+    "L2": "middle",
+    "L3": "hind",
+}
 
 
 def leg_labels(leg: str | None, names: tuple[str, ...]) -> tuple[str, ...]:

@@ -95,15 +95,15 @@ def synapse_problems(
             )
         if not _is_finite_number(synapse.weight):
             problems.append((index, f"weight must be a finite number, got {synapse.weight!r}"))
-        if isinstance(synapse.delay, bool) or not isinstance(synapse.delay, int) or synapse.delay < 0:
+        if (
+            isinstance(synapse.delay, bool)
+            or not isinstance(synapse.delay, int)
+            or synapse.delay < 0
+        ):
             problems.append((index, f"delay must be an integer >= 0, got {synapse.delay!r}"))
         if synapse.key in seen:
-            problems.append(
-                (
-                    index,
-                    f"duplicate synapse {synapse.source} -> {synapse.target} (delay {synapse.delay})",
-                )
-            )
+            ends = f"{synapse.source} -> {synapse.target}"
+            problems.append((index, f"duplicate synapse {ends} (delay {synapse.delay})"))
         seen.add(synapse.key)
     return problems
 
@@ -195,9 +195,7 @@ class Net:
 
 
 def _is_finite_number(value: Any) -> bool:
-    return (
-        isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
-    )
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
 
 def _looks_like_int(text: str) -> bool:

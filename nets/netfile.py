@@ -115,7 +115,9 @@ def write_atomic(path: Path, text: str) -> None:
 
 
 # ---- reading ---------------------------------------------------------------------------
-def check_net_text(text: str, source: str | Path = "<string>") -> tuple[Net | None, list[InputError]]:
+def check_net_text(
+    text: str, source: str | Path = "<string>"
+) -> tuple[Net | None, list[InputError]]:
     """Parse and validate net YAML; return the net (if valid) and every problem found."""
     data = parse_yaml(text, source)
     problems: list[InputError] = []
@@ -128,14 +130,20 @@ def check_net_text(text: str, source: str | Path = "<string>") -> tuple[Net | No
         return None, problems
     for key in data:
         if key not in TOP_KEYS:
-            problem(f"unknown key{suggest(str(key), TOP_KEYS)}; expected one of "
-                    f"{', '.join(TOP_KEYS)}", line_of(data, key), str(key))
+            problem(
+                f"unknown key{suggest(str(key), TOP_KEYS)}; expected one of {', '.join(TOP_KEYS)}",
+                line_of(data, key),
+                str(key),
+            )
     version = data.get(FORMAT_KEY)
     if version is None:
         problem(f"missing '{FORMAT_KEY}: {FORMAT_VERSION}' (the format version)", 1)
     elif version != FORMAT_VERSION:
-        problem(f"unsupported format version {version!r}; this ens3 reads version "
-                f"{FORMAT_VERSION}", line_of(data, FORMAT_KEY), FORMAT_KEY)
+        problem(
+            f"unsupported format version {version!r}; this ens3 reads version {FORMAT_VERSION}",
+            line_of(data, FORMAT_KEY),
+            FORMAT_KEY,
+        )
     for key in ("name", "description"):
         if key in data and not isinstance(data[key], str):
             problem("expected a string", line_of(data, key), key)
@@ -241,27 +249,28 @@ def _read_synapses(data: dict, labels: dict[str, list[int]], problem):
         if missing:
             problem(f"missing {', '.join(repr(k) for k in missing)}", line, key)
             continue
-        ok = True
         ends = []
         for end in ("from", "to"):
             ref = item[end]
             if isinstance(ref, str):
                 ids = labels.get(ref)
                 if not ids:
-                    problem(f"{end}: no neuron labelled {ref!r}{suggest(ref, list(labels))}",
-                            line, key)
-                    ok = False
+                    problem(
+                        f"{end}: no neuron labelled {ref!r}{suggest(ref, list(labels))}", line, key
+                    )
                 elif len(ids) > 1:
-                    problem(f"{end}: label {ref!r} is ambiguous (neurons "
-                            f"{', '.join(map(str, ids))}); use an id", line, key)
-                    ok = False
+                    problem(
+                        f"{end}: label {ref!r} is ambiguous (neurons "
+                        f"{', '.join(map(str, ids))}); use an id",
+                        line,
+                        key,
+                    )
                 else:
                     ends.append(ids[0])
             elif isinstance(ref, int) and not isinstance(ref, bool):
                 ends.append(ref)
             else:
                 problem(f"{end}: expected a neuron id or label, got {ref!r}", line, key)
-                ok = False
         values: dict[str, Any] = {}
         for name, convert in (("weight", _number), ("delay", _delay), ("protected", _flag)):
             if name in item:
@@ -269,19 +278,22 @@ def _read_synapses(data: dict, labels: dict[str, list[int]], problem):
                     values[name] = convert(item[name])
                 except ValueError as err:
                     problem(f"{name}: {err}", line, key)
-                    ok = False
-        if not ok:
-            continue
-        synapses.append(Synapse(source=ends[0], target=ends[1], **values))
-        lines.append(line)
+        if len(ends) == 2:
+            # kept even when a value was bad, so structural checks still report its ends
+            values.setdefault("weight", 0.0)
+            synapses.append(Synapse(source=ends[0], target=ends[1], **values))
+            lines.append(line)
     return synapses, lines
 
 
 def _known_keys(item: dict, allowed: tuple[str, ...], line, key, problem) -> bool:
     unknown = [k for k in item if k not in allowed]
     for k in unknown:
-        problem(f"unknown key {k!r}{suggest(str(k), allowed)}; expected one of "
-                f"{', '.join(allowed)}", line, key)
+        problem(
+            f"unknown key {k!r}{suggest(str(k), allowed)}; expected one of {', '.join(allowed)}",
+            line,
+            key,
+        )
     return not unknown
 
 

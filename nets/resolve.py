@@ -17,7 +17,7 @@ def resolve_net(ref: str, params: list[str] | dict[str, Any] | None = None) -> N
     anything else is read as a net file, which takes no parameters."""
     values = params if isinstance(params, dict) else parse_params(params)
     if ref.startswith(SEED_PREFIX):
-        return seed_net(ref[len(SEED_PREFIX):], **values)
+        return seed_net(ref[len(SEED_PREFIX) :], **values)
     if values:
         raise InputError(f"--param applies to seed nets only, not to the file {ref!r}")
     return load_net(ref)

@@ -46,10 +46,24 @@ class SeedSpec:
 SEEDS: dict[str, SeedSpec] = {
     spec.name: spec
     for spec in (
-        SeedSpec("empty", basic.empty, "input and output neurons only, no synapses (thesis Fig. 11 left)"),
-        SeedSpec("oscillator", basic.oscillator, "two-neuron oscillator driving the motors, no sensory feedback (thesis Fig. 12)"),
-        SeedSpec("stick-insect", stick_insect.stick_insect, "swing/stance state net after the stick-insect leg model (thesis Fig. 11 right)"),
-        SeedSpec("hysteresis-pair", hysteresis.hysteresis_pair, "Grinke et al. 2015 two-neuron hysteresis: self-excitation b, mutual inhibition c"),
+        SeedSpec(
+            "empty", basic.empty, "input and output neurons only, no synapses (thesis Fig. 11 left)"
+        ),
+        SeedSpec(
+            "oscillator",
+            basic.oscillator,
+            "two-neuron oscillator driving the motors, no sensory feedback (thesis Fig. 12)",
+        ),
+        SeedSpec(
+            "stick-insect",
+            stick_insect.stick_insect,
+            "swing/stance state net after the stick-insect leg model (thesis Fig. 11 right)",
+        ),
+        SeedSpec(
+            "hysteresis-pair",
+            hysteresis.hysteresis_pair,
+            "Grinke et al. 2015 two-neuron hysteresis: self-excitation b, mutual inhibition c",
+        ),
     )
 }
 
@@ -61,8 +75,9 @@ def register_seed(spec: SeedSpec) -> None:
 
 def seed_spec(name: str) -> SeedSpec:
     if name not in SEEDS:
-        raise InputError(f"unknown seed {name!r}{suggest(name, list(SEEDS))}; "
-                         f"known seeds: {', '.join(SEEDS)}")
+        raise InputError(
+            f"unknown seed {name!r}{suggest(name, list(SEEDS))}; known seeds: {', '.join(SEEDS)}"
+        )
     return SEEDS[name]
 
 
@@ -72,8 +87,11 @@ def seed_net(name: str, **params: Any) -> Net:
     defaults = spec.defaults
     for key, value in params.items():
         if key not in defaults:
-            raise InputError(f"seed {name!r} has no parameter {key!r}{suggest(key, list(defaults))}"
-                             f"; parameters: {', '.join(defaults) or 'none'}", key=key)
+            raise InputError(
+                f"seed {name!r} has no parameter {key!r}{suggest(key, list(defaults))}"
+                f"; parameters: {', '.join(defaults) or 'none'}",
+                key=key,
+            )
         params[key] = _coerce(name, key, value, defaults[key])
     return spec.build(**params)
 
@@ -106,8 +124,9 @@ def _coerce(seed: str, key: str, value: Any, default: Any) -> Any:
         return str(value)
     elif default is None:
         return value
-    raise InputError(f"seed {seed!r} parameter {key!r}: expected {expected.__name__}, got {value!r}",
-                     key=key)
+    raise InputError(
+        f"seed {seed!r} parameter {key!r}: expected {expected.__name__}, got {value!r}", key=key
+    )
 
 
 def write_shipped_files(seeds: Mapping[str, SeedSpec] | None = None) -> list[Path]:

@@ -52,7 +52,14 @@ def oscillator(
         synapses=synapses,
         name="oscillator",
         description="two-neuron oscillator (neurons 8, 9) driving TC and CTr, no sensory feedback",
-        meta={"seed": "oscillator",
-              "params": {"self_8": self_8, "self_9": self_9, "cross": cross,
-                         "motor_weight": motor_weight, "kick": kick}},
+        meta={
+            "seed": "oscillator",
+            "params": {
+                "self_8": self_8,
+                "self_9": self_9,
+                "cross": cross,
+                "motor_weight": motor_weight,
+                "kick": kick,
+            },
+        },
     )
