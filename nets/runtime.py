@@ -13,8 +13,9 @@ Update order (ENS3 semantics, synchronous): one call ``step(x)`` with the sensor
 So a value put on an input at time t (call c) first shows in a neuron k synapses
 downstream at time t + k (the return of call c + k - 1): a chain of k synapses delays a
 signal by k steps, and a synapse with delay d adds d more. Neuron state persists between calls until
-:meth:`CompiledNet.reset`. Weights live in one dense matrix per distinct delay; ``step``
-does one matrix-vector product per distinct delay and no Python loop over synapses.
+:meth:`CompiledNet.reset`. Weights live in one dense matrix with an n x n block per distinct
+delay; ``step`` gathers the delayed outputs from the ring buffer and does one
+matrix-vector product, with no Python loop over synapses or delays.
 """
 
 from __future__ import annotations
@@ -26,29 +27,49 @@ from nets.model import Net
 from nets.transfer import TRANSFER_FUNCTIONS
 
 
+def _as_slice(index: np.ndarray) -> slice | np.ndarray:
+    """A contiguous index array as a slice (cheaper to assign through), else unchanged."""
+    if index.size == 0:
+        return slice(0, 0)
+    if np.array_equal(index, np.arange(index[0], index[0] + index.size)):
+        return slice(int(index[0]), int(index[0]) + index.size)
+    return index
+
+
 class CompiledNet:
     """Stateful runtime of one net, with stimulation (clamp) and lesion (silence) hooks."""
 
     def __init__(self, net: Net) -> None:
         self.net = net
         n = len(net.neurons)
+        width = n + 1  # a history row: the n outputs and a constant 1 that carries the biases
         index = {neuron.id: i for i, neuron in enumerate(net.neurons)}
-        self._index = index
         self.input_index = np.array([index[x.id] for x in net.inputs], dtype=np.intp)
         self.output_index = np.array([index[x.id] for x in net.outputs], dtype=np.intp)
+        self._inputs_at = _as_slice(self.input_index)
+        self._outputs_at = _as_slice(self.output_index)
         self.bias = np.array([neuron.bias for neuron in net.neurons], dtype=float)
         self.bias[self.input_index] = 0.0
 
+        # one n x (n + 1) block per distinct delay, side by side: W @ [o(t-d0); o(t-d1); ...]
         delays = sorted({s.delay for s in net.synapses}) or [0]
         self.delays = np.array(delays, dtype=np.intp)
         self._delay_slot = {d: k for k, d in enumerate(delays)}
-        self._base_weights = np.zeros((len(delays), n, n))
-        for s in net.synapses:
-            self._base_weights[self._delay_slot[s.delay], index[s.target], index[s.source]] = (
-                s.weight
-            )
+        self._base_weights = np.zeros((n, len(delays) * width))
+        for syn in net.synapses:
+            column = self._delay_slot[syn.delay] * width + index[syn.source]
+            self._base_weights[index[syn.target], column] = syn.weight
+        self._base_weights[:, n] = self.bias
         self.weights = self._base_weights.copy()
-        self.history_length = int(self.delays.max()) + 1
+        self._n = n
+        self._width = width
+
+        # at least two rows, so the new outputs never overwrite the ones being read
+        self.history_length = length = max(2, int(self.delays.max()) + 1)
+        rows = (np.arange(length)[:, None] - self.delays[None, :]) % length
+        self._delayed_rows = [rows[i] for i in range(length)]  # rows of o(t-d0), o(t-d1), ...
+        self._next = [(i + 1) % length for i in range(length)]
+        self._delay_free = delays == [0]
 
         groups: dict[str, list[int]] = {}
         for i, neuron in enumerate(net.neurons):
@@ -56,38 +77,45 @@ class CompiledNet:
                 groups.setdefault(neuron.transfer, []).append(i)
         self._all_tanh = set(groups) <= {"tanh"}
         self._groups = [
-            (TRANSFER_FUNCTIONS[name], np.array(idx, dtype=np.intp)) for name, idx in groups.items()
+            (TRANSFER_FUNCTIONS[name], _as_slice(np.array(idx, dtype=np.intp)))
+            for name, idx in groups.items()
         ]
-        self._computed = np.array(sorted(i for _, idx in self._groups for i in idx), dtype=np.intp)
 
         self._clamped: dict[int, float] = {}
         self._silenced_neurons: set[int] = set()
         self._override_index = np.zeros(0, dtype=np.intp)
         self._override_value = np.zeros(0)
 
-        self._sensors = np.zeros(len(self.input_index))
         self._activation = np.zeros(n)
         self._scratch = np.zeros(n)
-        self._new = np.zeros(n)
-        self.history = np.zeros((self.history_length, n))
+        self.history = np.zeros((length, width))
+        self.history[:, n] = 1.0
+        # views made once: slicing a row costs as much as the arithmetic done on it
+        self._row = [self.history[i] for i in range(length)]
+        self._head = [self.history[i, :n] for i in range(length)]
         self._now = 0
         self.steps_taken = 0
 
     # ---- state ---------------------------------------------------------------------
     def reset(self, outputs: np.ndarray | None = None) -> None:
         """Forget all state: outputs (and their history) zero, or set to ``outputs``."""
-        self.history[:] = 0.0 if outputs is None else np.asarray(outputs, dtype=float)
+        self.history[:, : self._n] = 0.0 if outputs is None else np.asarray(outputs, dtype=float)
         self._activation[:] = 0.0
         self._now = 0
         self.steps_taken = 0
-        self._apply_overrides(self.history[0])
+        self._apply_overrides(self._head[0])
 
     @property
     def outputs(self) -> np.ndarray:
-        """Every neuron's current output o(t), in ``net.neurons`` order (a read-only view)."""
-        view = self.history[self._now]
-        view.flags.writeable = False
-        return view
+        """Every neuron's current output o(t), in ``net.neurons`` order (a copy).
+
+        Input neurons show the sensor values of the last step: ``step`` writes them into
+        the history row of their own time only, which keeps the update lean."""
+        row = self._head[self._now].copy()
+        if self.steps_taken:
+            previous = self._head[(self._now - 1) % self.history_length]
+            row[self._inputs_at] = previous[self._inputs_at]
+        return row
 
     @property
     def activations(self) -> np.ndarray:
@@ -96,45 +124,36 @@ class CompiledNet:
 
     def output_of(self, ref: int | str) -> float:
         """Current output of one neuron, by id or label."""
-        return float(self.history[self._now, self.net.index_of(ref)])
+        return float(self.outputs[self.net.index_of(ref)])
 
     # ---- the update ----------------------------------------------------------------
     def step(self, inputs: np.ndarray | list[float] | tuple[float, ...] = ()) -> np.ndarray:
         """Advance one time step with sensor values ``inputs``; return the motor outputs."""
-        history = self.history
         now = self._now
-        current = history[now]
-        sensors = self._sensors
-        if len(self.input_index):
-            sensors[:] = inputs
-            current[self.input_index] = sensors
-            if self._override_index.size:
-                self._apply_overrides(current)
+        current = self._head[now]
+        current[self._inputs_at] = inputs
+        overrides = self._override_index.size
+        if overrides:
+            current[self._override_index] = self._override_value
         activation = self._activation
-        if self.history_length == 1:
-            np.dot(self.weights[0], current, out=activation)
+        if self._delay_free:
+            np.dot(self.weights, self._row[now], out=activation)
         else:
-            length = self.history_length
-            np.dot(self.weights[0], history[(now - self.delays[0]) % length], out=activation)
-            for k in range(1, len(self.delays)):
-                np.dot(self.weights[k], history[(now - self.delays[k]) % length], out=self._scratch)
-                activation += self._scratch
-        activation += self.bias
+            delayed = self.history.take(self._delayed_rows[now], axis=0).ravel()
+            np.dot(self.weights, delayed, out=activation)
 
-        nxt = (now + 1) % self.history_length
-        new = history[nxt]
+        nxt = self._next[now]
+        new = self._head[nxt]
         if self._all_tanh:
             np.tanh(activation, out=new)
         else:
-            for function, idx in self._groups:
-                new[idx] = function(activation[idx], self._new[idx])
-        if len(self.input_index):
-            new[self.input_index] = sensors
-        if self._override_index.size:
-            self._apply_overrides(new)
+            for function, at in self._groups:
+                new[at] = function(activation[at], self._scratch[at])
+        if overrides:
+            new[self._override_index] = self._override_value
         self._now = nxt
         self.steps_taken += 1
-        return new[self.output_index]
+        return new[self._outputs_at].copy()
 
     # ---- stimulation and lesion -----------------------------------------------------
     def clamp(self, ref: int | str, value: float | None) -> None:
@@ -163,9 +182,10 @@ class CompiledNet:
         slots = list(self._delay_slot.values()) if delay is None else [self._slot_of(delay)]
         found = False
         for k in slots:
-            if self._base_weights[k, t, s] != 0.0:
+            column = k * self._width + s
+            if self._base_weights[t, column] != 0.0:
                 found = True
-            self.weights[k, t, s] = 0.0 if silenced else self._base_weights[k, t, s]
+            self.weights[t, column] = 0.0 if silenced else self._base_weights[t, column]
         if not found:
             with_delay = "" if delay is None else f" with delay {delay}"
             raise InputError(f"no synapse {source} -> {target}{with_delay}")
