@@ -12,7 +12,6 @@ Needs neat-python for the comparison column (pip install -e '.[bench]').
 from __future__ import annotations
 
 import argparse
-
 import time
 
 import numpy as np
@@ -80,8 +79,10 @@ def main() -> None:
         have_neat = False
         print("neat-python not installed: pip install -e '.[bench]' for the comparison column")
 
-    print(f"{'N':>3} {'conn':>5} {'syn':>5} {'ens3 us':>8} {'neat us':>8} {'ratio':>6} "
-          f"{'delayed us':>10} {'delay cost':>10}")
+    print(
+        f"{'N':>3} {'conn':>5} {'syn':>5} {'ens3 us':>8} {'neat us':>8} {'ratio':>6} "
+        f"{'delayed us':>10} {'delay cost':>10}"
+    )
     for n in (10, 20, 40):
         for connectivity in (1.0, 0.25):
             net = random_net(n, connectivity, rng)
@@ -103,12 +104,15 @@ def main() -> None:
             else:
                 ratio, theirs_text = "   n/a", "     n/a"
             cost = f"{(with_delays / ours - 1) * 100:+9.0f}%"
-            print(f"{n:>3} {connectivity:>5.2f} {len(net.synapses):>5} {ours:8.2f} {theirs_text} "
-                  f"{ratio} {with_delays:10.2f} {cost:>10}")
+            print(
+                f"{n:>3} {connectivity:>5.2f} {len(net.synapses):>5} {ours:8.2f} {theirs_text} "
+                f"{ratio} {with_delays:10.2f} {cost:>10}"
+            )
     print("ratio = neat-python time / ens3 time (goal >= 20 at N = 20, full connectivity);")
-    print("delay cost = delayed net (half the synapses delayed 1-4 steps) vs delay-free net "
-          "(goal < 30 %).")
-
+    print(
+        "delay cost = delayed net (half the synapses delayed 1-4 steps) vs delay-free net "
+        "(goal < 30 %)."
+    )
 
 
 if __name__ == "__main__":

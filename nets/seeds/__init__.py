@@ -15,7 +15,7 @@ from typing import Any
 
 from nets.errors import InputError
 from nets.model import Net
-from nets.seeds import basic, hysteresis, stick_insect
+from nets.seeds import basic, coupling, hysteresis, stick_insect
 from nets.yamlio import suggest
 
 SEED_DIR = Path(__file__).parent
@@ -63,6 +63,16 @@ SEEDS: dict[str, SeedSpec] = {
             "hysteresis-pair",
             hysteresis.hysteresis_pair,
             "Grinke et al. 2015 two-neuron hysteresis: self-excitation b, mutual inhibition c",
+        ),
+        SeedSpec(
+            "coupling-none",
+            coupling.coupling_none,
+            "coupling net for 'ens3 assemble' without coupling synapses",
+        ),
+        SeedSpec(
+            "coupling-ipsilateral",
+            coupling.coupling_ipsilateral,
+            "coupling net: foot contact to the ipsilateral neighbours' interface neurons",
         ),
     )
 }
