@@ -1,0 +1,196 @@
+"""Reading scenario YAML files (shipped under ``scenarios/library`` or any path).
+
+A scenario file::
+
+    name: gap
+    description: A gap across the path.
+    figure: Fig. 14 (6)
+    friction: 1.0                 # optional, may be a distribution
+    features:
+      - type: gap
+        x: {mean: 0.04, sd: 0.005}
+        width: {choices: [0.03, 0.04], p: [0.5, 0.5]}
+
+Any parameter may be a number, ``{mean, sd}``, ``{uniform: [low, high]}`` or
+``{choices: [...], p: [...]}`` (``p`` optional, equal by default).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+from nets.errors import InputError
+from nets.yamlio import line_of, load_yaml, suggest
+from scenarios.model import (
+    FEATURE_PARAMS,
+    OPTIONAL_PARAMS,
+    Choice,
+    Feature,
+    Normal,
+    Param,
+    Scenario,
+    Uniform,
+)
+
+LIBRARY = Path(__file__).with_name("library")
+_TOP_KEYS = ("name", "description", "figure", "friction", "features")
+
+
+def list_scenarios() -> list[str]:
+    """Names of the shipped scenarios, sorted."""
+    return sorted(path.stem for path in LIBRARY.glob("*.yaml"))
+
+
+def scenario_path(name_or_path: str | Path) -> Path:
+    """The file of a shipped scenario name, or the path itself if it names a file."""
+    text = str(name_or_path)
+    if text.endswith((".yaml", ".yml")) or "/" in text:
+        return Path(text)
+    path = LIBRARY / f"{text}.yaml"
+    if not path.is_file():
+        names = list_scenarios()
+        raise InputError(
+            f"unknown scenario {text!r}{suggest(text, names)}; known: {', '.join(names)}"
+        )
+    return path
+
+
+_CACHE: dict[Path, Scenario] = {}
+
+
+def load_scenario(name_or_path: str | Path | Scenario) -> Scenario:
+    """A :class:`Scenario` from a shipped name or a YAML path (a Scenario passes through)."""
+    if isinstance(name_or_path, Scenario):
+        return name_or_path
+    path = scenario_path(name_or_path).resolve()
+    if path not in _CACHE:
+        _CACHE[path] = parse_scenario(load_yaml(path), path)
+    return _CACHE[path]
+
+
+def load_scenarios(names: str | Path | Scenario | list) -> list[Scenario]:
+    """One scenario or a list of them, in order (a list runs consecutively in one evaluation)."""
+    if isinstance(names, (list, tuple)):
+        return [load_scenario(name) for name in names]
+    return [load_scenario(names)]
+
+
+def parse_scenario(data: Any, file: Path | str = "<scenario>") -> Scenario:
+    """Validate YAML data into a :class:`Scenario`; mistakes name file, key and line."""
+    if not isinstance(data, dict):
+        raise InputError("a scenario file must be a mapping", file=file)
+    for key in data:
+        if key not in _TOP_KEYS:
+            raise InputError(
+                f"unknown key{suggest(str(key), _TOP_KEYS)}; expected one of {', '.join(_TOP_KEYS)}",
+                file=file,
+                line=line_of(data, key),
+                key=str(key),
+            )
+    features_data = data.get("features", [])
+    if features_data is None:
+        features_data = []
+    if not isinstance(features_data, list):
+        raise InputError(
+            "expected a list of features", file=file, line=line_of(data, "features"), key="features"
+        )
+    features = tuple(
+        _feature(
+            item, file, features_data.line_of(i) if hasattr(features_data, "line_of") else None, i
+        )
+        for i, item in enumerate(features_data)
+    )
+    friction = _param(data.get("friction", 1.0), file, line_of(data, "friction"), "friction")
+    return Scenario(
+        name=str(data.get("name", Path(str(file)).stem)),
+        description=str(data.get("description", "")),
+        figure=str(data.get("figure", "")),
+        friction=friction,
+        features=features,
+        source=str(file),
+    )
+
+
+def _feature(item: Any, file: Path | str, line: int | None, index: int) -> Feature:
+    where = f"features[{index}]"
+    if not isinstance(item, dict) or "type" not in item:
+        raise InputError("expected a mapping with a 'type'", file=file, line=line, key=where)
+    kind = item["type"]
+    if kind not in FEATURE_PARAMS:
+        kinds = tuple(FEATURE_PARAMS)
+        raise InputError(
+            f"unknown feature type {kind!r}{suggest(str(kind), kinds)}; "
+            f"expected one of {', '.join(kinds)}",
+            file=file,
+            line=line_of(item, "type"),
+            key=f"{where}.type",
+        )
+    allowed = tuple(FEATURE_PARAMS[kind]) + OPTIONAL_PARAMS.get(kind, ())
+    params: dict[str, Param] = {}
+    for key, value in item.items():
+        if key == "type":
+            continue
+        if key not in allowed:
+            raise InputError(
+                f"unknown parameter of {kind}{suggest(str(key), allowed)}; "
+                f"expected one of {', '.join(allowed)}",
+                file=file,
+                line=line_of(item, key),
+                key=f"{where}.{key}",
+            )
+        params[key] = _param(value, file, line_of(item, key), f"{where}.{key}")
+    return Feature(kind=str(kind), params=params)
+
+
+def _number(value: Any, file: Path | str, line: int | None, key: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise InputError(f"expected a number, got {value!r}", file=file, line=line, key=key)
+    return float(value)
+
+
+def _param(value: Any, file: Path | str, line: int | None, key: str) -> Param:
+    """A number or a distribution mapping."""
+    if not isinstance(value, dict):
+        return _number(value, file, line, key)
+    keys = set(value)
+    if keys == {"mean", "sd"}:
+        sd = _number(value["sd"], file, line, f"{key}.sd")
+        if sd < 0:
+            raise InputError("sd must be >= 0", file=file, line=line, key=f"{key}.sd")
+        return Normal(_number(value["mean"], file, line, f"{key}.mean"), sd)
+    if keys == {"uniform"}:
+        bounds = value["uniform"]
+        if not isinstance(bounds, list) or len(bounds) != 2:
+            raise InputError("uniform needs [low, high]", file=file, line=line, key=key)
+        low, high = (_number(b, file, line, key) for b in bounds)
+        if not low <= high:
+            raise InputError("uniform needs low <= high", file=file, line=line, key=key)
+        return Uniform(low, high)
+    if keys in ({"choices"}, {"choices", "p"}):
+        choices = value["choices"]
+        if not isinstance(choices, list) or not choices:
+            raise InputError("choices must be a non-empty list", file=file, line=line, key=key)
+        values = tuple(_number(c, file, line, f"{key}.choices") for c in choices)
+        p = value.get("p", [1.0 / len(values)] * len(values))
+        if not isinstance(p, list) or len(p) != len(values):
+            raise InputError(
+                "p must list one probability per choice", file=file, line=line, key=f"{key}.p"
+            )
+        probs = tuple(_number(q, file, line, f"{key}.p") for q in p)
+        if min(probs) < 0 or abs(sum(probs) - 1.0) > 1e-6:
+            raise InputError(
+                f"p must be >= 0 and sum to 1, got {list(probs)}",
+                file=file,
+                line=line,
+                key=f"{key}.p",
+            )
+        return Choice(values, probs)
+    raise InputError(
+        f"expected a number, {{mean, sd}}, {{uniform: [low, high]}} or {{choices, p}}, "
+        f"got keys {sorted(keys)}",
+        file=file,
+        line=line,
+        key=key,
+    )

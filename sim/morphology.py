@@ -1,0 +1,236 @@
+"""Robot morphologies as data: YAML files under ``sim/morphologies`` read into dataclasses.
+
+A morphology describes one right-side leg per leg type (fore, middle, hind), the body,
+the segments shared by all legs, the servos and the foot sensor. The left side is built as
+the mirror image. Angles are stored in radians; the YAML gives degrees.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from nets.errors import InputError
+from nets.interface import JOINTS, LEG_TYPES
+from nets.yamlio import line_of, load_yaml, suggest
+
+MORPHOLOGY_DIR = Path(__file__).with_name("morphologies")
+SEGMENTS = ("trochanter", "femur", "tibia")
+
+
+@dataclass(frozen=True, kw_only=True)
+class Segment:
+    """A leg segment, built as a capsule."""
+
+    length: float
+    """Distance from its proximal joint to the next joint (tibia: to the foot tip)."""
+    mass: float
+    radius: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class Servo:
+    """Position-controlled servo shared by every joint."""
+
+    max_force: float
+    max_velocity: float
+    position_gain: float
+    velocity_gain: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class Foot:
+    """Foot friction and the short-range infrared contact sensor under the foot."""
+
+    friction: float
+    sensor_range: float
+    sensor_opening: float
+    """Full opening angle of the sensor cone, radians."""
+    sensor_full_reading: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class LegType:
+    """What distinguishes fore, middle and hind legs: shoulder, orientation, joint ranges."""
+
+    name: str
+    attach: tuple[float, float, float]
+    """Shoulder (TC joint) position of the right leg in the body frame."""
+    orientation: float
+    """Resting yaw of the right leg from the lateral axis, radians, forward negative."""
+    ranges: dict[str, tuple[float, float]]
+    """(min, max) angle of each joint TC, CTr, FTi in radians, thesis signs."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class Morphology:
+    """A whole robot: body, segments, servos, foot and the three leg types."""
+
+    name: str
+    description: str
+    body_mass: float
+    body_size: tuple[float, float, float]
+    segments: dict[str, Segment]
+    servo: Servo
+    foot: Foot
+    legs: dict[str, LegType]
+    source: str = ""
+
+    @property
+    def leg_mass(self) -> float:
+        return sum(segment.mass for segment in self.segments.values())
+
+    @property
+    def total_mass(self) -> float:
+        """Body plus six legs."""
+        return self.body_mass + 6 * self.leg_mass
+
+
+def list_morphologies() -> list[str]:
+    """Names of the morphologies shipped with the package."""
+    return sorted(path.stem for path in MORPHOLOGY_DIR.glob("*.yaml"))
+
+
+def morphology_path(name_or_path: str | Path) -> Path:
+    """The YAML file of a shipped morphology name, or the given path if it is a file."""
+    text = str(name_or_path)
+    if text.endswith((".yaml", ".yml")) or "/" in text:
+        return Path(text)
+    path = MORPHOLOGY_DIR / f"{text}.yaml"
+    if not path.is_file():
+        names = list_morphologies()
+        raise InputError(
+            f"unknown morphology {text!r}{suggest(text, names)}; known: {', '.join(names)}"
+        )
+    return path
+
+
+_CACHE: dict[Path, Morphology] = {}
+
+
+def load_morphology(name_or_path: str | Path = "thesis") -> Morphology:
+    """Read and validate a morphology; a mistake is an InputError with file, key and line."""
+    path = morphology_path(name_or_path).resolve()
+    if path not in _CACHE:
+        _CACHE[path] = parse_morphology(load_yaml(path), path)
+    return _CACHE[path]
+
+
+# ---- parsing -------------------------------------------------------------------------------
+
+
+class _Reader:
+    """Pulls typed values out of YAML mappings and raises located InputErrors."""
+
+    def __init__(self, file: Path) -> None:
+        self.file = file
+
+    def error(self, message: str, container: Any, key: Any, path: str) -> InputError:
+        return InputError(message, file=self.file, line=line_of(container, key), key=path)
+
+    def mapping(self, data: Any, key: str, path: str, allowed: tuple[str, ...]) -> dict:
+        value = data.get(key) if isinstance(data, dict) else None
+        if not isinstance(value, dict):
+            raise self.error("expected a mapping", data, key, path)
+        for name in value:
+            if name not in allowed:
+                hint = suggest(str(name), allowed)
+                raise self.error(
+                    f"unknown key{hint}; expected one of {', '.join(allowed)}",
+                    value,
+                    name,
+                    f"{path}.{name}",
+                )
+        return value
+
+    def number(self, data: dict, key: str, path: str, *, positive: bool = True) -> float:
+        if key not in data:
+            raise self.error("missing", data, key, path)
+        value = data[key]
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise self.error(f"expected a number, got {value!r}", data, key, path)
+        if not math.isfinite(value) or (positive and value <= 0):
+            raise self.error(f"expected a positive number, got {value!r}", data, key, path)
+        return float(value)
+
+    def numbers(self, data: dict, key: str, path: str, count: int) -> tuple[float, ...]:
+        value = data.get(key)
+        ok = isinstance(value, list) and len(value) == count
+        ok = ok and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+        if not ok:
+            raise self.error(f"expected a list of {count} numbers, got {value!r}", data, key, path)
+        return tuple(float(v) for v in value)
+
+
+_TOP_KEYS = ("name", "description", "body", "segments", "servo", "foot", "legs")
+
+
+def parse_morphology(data: Any, file: Path) -> Morphology:
+    """Build a :class:`Morphology` from YAML data read from ``file``."""
+    read = _Reader(file)
+    if not isinstance(data, dict):
+        raise InputError("a morphology file must be a mapping", file=file)
+    for key in data:
+        if key not in _TOP_KEYS:
+            hint = suggest(str(key), _TOP_KEYS)
+            raise read.error(
+                f"unknown key{hint}; expected one of {', '.join(_TOP_KEYS)}", data, key, str(key)
+            )
+    body = read.mapping(data, "body", "body", ("mass", "size"))
+    size = read.numbers(body, "size", "body.size", 3)
+    if min(size) <= 0:
+        raise read.error("sizes must be positive", body, "size", "body.size")
+    segments_data = read.mapping(data, "segments", "segments", SEGMENTS)
+    segments = {}
+    for name in SEGMENTS:
+        seg = read.mapping(segments_data, name, f"segments.{name}", ("length", "mass", "radius"))
+        segments[name] = Segment(
+            **{k: read.number(seg, k, f"segments.{name}.{k}") for k in ("length", "mass", "radius")}
+        )
+    servo_keys = ("max_force", "max_velocity", "position_gain", "velocity_gain")
+    servo_data = read.mapping(data, "servo", "servo", servo_keys)
+    servo = Servo(**{k: read.number(servo_data, k, f"servo.{k}") for k in servo_keys})
+    foot_keys = ("friction", "sensor_range", "sensor_opening", "sensor_full_reading")
+    foot_data = read.mapping(data, "foot", "foot", foot_keys)
+    foot_values = {k: read.number(foot_data, k, f"foot.{k}") for k in foot_keys}
+    foot_values["sensor_opening"] = math.radians(foot_values["sensor_opening"])
+    legs_data = read.mapping(data, "legs", "legs", LEG_TYPES)
+    legs = {name: _leg(read, legs_data, name) for name in LEG_TYPES}
+    return Morphology(
+        name=str(data.get("name", file.stem)),
+        description=str(data.get("description", "")),
+        body_mass=read.number(body, "mass", "body.mass"),
+        body_size=size,  # type: ignore[arg-type]
+        segments=segments,
+        servo=servo,
+        foot=Foot(**foot_values),
+        legs=legs,
+        source=str(file),
+    )
+
+
+def _leg(read: _Reader, legs: dict, name: str) -> LegType:
+    path = f"legs.{name}"
+    leg = read.mapping(legs, name, path, ("attach", "orientation", "ranges"))
+    ranges_data = read.mapping(leg, "ranges", f"{path}.ranges", JOINTS)
+    ranges = {}
+    for joint in JOINTS:
+        low, high = read.numbers(ranges_data, joint, f"{path}.ranges.{joint}", 2)
+        if not low < high:
+            raise read.error(
+                f"range must be [min, max] with min < max, got [{low}, {high}]",
+                ranges_data,
+                joint,
+                f"{path}.ranges.{joint}",
+            )
+        ranges[joint] = (math.radians(low), math.radians(high))
+    return LegType(
+        name=name,
+        attach=read.numbers(leg, "attach", f"{path}.attach", 3),  # type: ignore[arg-type]
+        orientation=math.radians(
+            read.number(leg, "orientation", f"{path}.orientation", positive=False)
+        ),
+        ranges=ranges,
+    )

@@ -1,0 +1,483 @@
+"""The worlds a controller lives in: one leg on a rail, or the hexapod, in pybullet DIRECT.
+
+A :class:`World` owns one pybullet client for its lifetime (build once per process, reuse
+for every trial). Its surface is what the executor drives:
+
+- ``reset(scenario, rng)`` rebuilds the robot (and, if the terrain differs, the whole
+  scene) so a trial never depends on what ran before: pybullet's ``restoreState`` is not
+  reproducible, a rebuild is (see ``../shared/reference/pybullet.md``);
+- ``sense()`` the sensor vector (``sensor_labels`` order, noisy);
+- ``act(motors)`` servo targets from motor values in [-1, 1] (``motor_labels`` order, noisy);
+- ``step(n)`` n physics steps, then the state is read once: ``body_position``,
+  ``joint_angles``, ``joint_velocities``, ``joint_torques``, ``foot_contacts``,
+  ``foot_readings``, ``feet_z``.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, replace
+
+import numpy as np
+import pybullet as p
+
+from nets.errors import InputError
+from nets.interface import (
+    HEXAPOD_LEG_TYPE,
+    HEXAPOD_LEGS,
+    JOINTS,
+    LEG_MOTORS,
+    LEG_SENSORS,
+    LEG_TYPES,
+    leg_labels,
+)
+from nets.yamlio import suggest
+from scenarios.model import FLAT, ResolvedScenario, Scenario
+from sim.foot_sensor import FootSensors
+from sim.morphology import Morphology, load_morphology
+from sim.robot import (
+    LegSpec,
+    RailMount,
+    RobotHandle,
+    ShapeCache,
+    build_robot,
+    foot_point,
+    mid_posture,
+)
+from sim.terrain import Terrain, build_terrain
+
+
+@dataclass(frozen=True, kw_only=True)
+class WorldOptions:
+    """Physics and world settings; every option of ``make_world`` lives here."""
+
+    time_step: float = 0.01
+    """Physics step in seconds (100 Hz, as in the thesis)."""
+    solver_iterations: int = 100
+    """Constraint solver iterations: 50 leaves servos off target, 10 collapses a loaded leg."""
+    gravity: float = 9.81
+    noise: float = 0.02
+    """Default sd of the gaussian noise on every sensor and motor value (2 %, thesis)."""
+    rail_load: float | None = None
+    """Mass carried on the rail; None = the body's tripod share (see :func:`rail_load`)."""
+    rail_friction: float = 0.05
+    """Coulomb friction force (uf) of the rail against forward/backward motion."""
+    rail_clearance: float = 0.002
+    """Height of the foot above flat ground, in its mid posture, with the body on the stop."""
+    carriage_mass: float = 0.05
+    """Mass of the rail carriage that moves with the body along x only."""
+    gui: bool = False
+    """Open the pybullet window (needs a display)."""
+
+
+def rail_load(morph: Morphology) -> float:
+    """Mass on the rail: the body's tripod share, body mass / 3 (0.267 um for the thesis).
+
+    A single leg cannot hold the whole body (0.8 um needs 0.44 uf at Tr-Fe, beyond the 0.3
+    servo). In a tripod each stance leg carries a third of the body, plus a third of the
+    swinging legs (0.559 um in all); with that full share the mid posture needs 0.296 of
+    the 0.3 uf servo and the leg can hardly move. So the rail carries the body's third
+    (foot force (0.267 + 0.146) x 9.81 = 4.05 uf, 0.22 uf at Tr-Fe in the mid posture),
+    which leaves the servo the margin a tripod leg gets from its neighbours' friction.
+    """
+    return morph.body_mass / 3
+
+
+class World:
+    """A robot and its terrain in one pybullet client; see the module docstring."""
+
+    kind: str = ""
+
+    def __init__(
+        self, name: str, morph: Morphology, legs: tuple[LegSpec, ...], options: WorldOptions
+    ) -> None:
+        self.name = name
+        self.morph = morph
+        self.legs = legs
+        self.options = options
+        self.noise = options.noise
+        if options.gui:
+            self.client = p.connect(p.GUI)
+        else:
+            self.client = p.connect(p.DIRECT)
+        self.shapes = ShapeCache(self.client)
+        self.terrain: Terrain | None = None
+        self.robot: RobotHandle | None = None
+        self.scenario: ResolvedScenario | None = None
+        self.feet_sensors = FootSensors(self.client, morph, len(legs))
+        n_joints = 3 * len(legs)
+        ranges = [morph.legs[spec.leg_type].ranges[j] for spec in legs for j in JOINTS]
+        self.joint_low = np.array([r[0] for r in ranges])
+        self.joint_high = np.array([r[1] for r in ranges])
+        self._half_span = 0.5 * (self.joint_high - self.joint_low)
+        self._centre = 0.5 * (self.joint_high + self.joint_low)
+        self.sensor_labels = self._labels(LEG_SENSORS)
+        self.motor_labels = self._labels(LEG_MOTORS)
+        self.n_sensors = len(self.sensor_labels)
+        self.n_motors = len(self.motor_labels)
+        # Sensor slots: per leg three angles then the foot.
+        slots = np.arange(self.n_sensors).reshape(len(legs), 4)
+        self._angle_slots = slots[:, :3].ravel()
+        self._foot_slots = slots[:, 3].copy()
+        # State read after every step() (preallocated, overwritten in place).
+        self.joint_angles = np.zeros(n_joints)
+        self.joint_velocities = np.zeros(n_joints)
+        self.joint_torques = np.zeros(n_joints)
+        self.body_position = np.zeros(3)
+        self.body_orientation = np.array([0.0, 0.0, 0.0, 1.0])
+        self.foot_readings = np.zeros(len(legs))
+        self.foot_contacts = np.zeros(len(legs), dtype=bool)
+        self.feet_z = np.zeros(len(legs))
+        self._foot_pos = np.zeros((len(legs), 3))
+        self._foot_orn = np.zeros((len(legs), 4))
+        self._sensors = np.zeros(self.n_sensors)
+        self._noise_buf = np.zeros(max(self.n_sensors, self.n_motors))
+        self.motor_command = np.zeros(self.n_motors)
+        self._rng = np.random.default_rng(0)
+        self.start_x = max(foot_point(morph, s, mid_posture(morph, s))[0] for s in legs)
+        self._setup_engine()
+
+    # ---- construction -------------------------------------------------------------------
+    def _labels(self, names: tuple[str, ...]) -> tuple[str, ...]:
+        if len(self.legs) == 1:
+            return names
+        return tuple(label for spec in self.legs for label in leg_labels(spec.label, names))
+
+    def _setup_engine(self) -> None:
+        c = self.client
+        p.setGravity(0, 0, -self.options.gravity, physicsClientId=c)
+        p.setPhysicsEngineParameter(
+            fixedTimeStep=self.options.time_step,
+            numSolverIterations=self.options.solver_iterations,
+            numSubSteps=0,
+            deterministicOverlappingPairs=1,
+            physicsClientId=c,
+        )
+
+    def _base_position(self) -> tuple[float, float, float]:
+        raise NotImplementedError
+
+    def _rail(self) -> RailMount | None:
+        return None
+
+    def _standing_height(self) -> float:
+        """Body-centre height at which the feet, in their mid posture, touch flat ground."""
+        radius = self.morph.segments["tibia"].radius
+        lowest = min(foot_point(self.morph, s, mid_posture(self.morph, s))[2] for s in self.legs)
+        return radius - lowest
+
+    # ---- the executor's surface ---------------------------------------------------------
+    def reset(
+        self,
+        scenario: Scenario | ResolvedScenario | None = None,
+        rng: np.random.Generator | None = None,
+        *,
+        noise: float | None = None,
+    ) -> None:
+        """Rebuild robot (and the scene if the terrain changed).
+
+        ``rng`` first draws the scenario's random parameters, then all sensor and motor
+        noise of the trial.
+        """
+        rng = rng if rng is not None else np.random.default_rng(0)
+        scenario = FLAT if scenario is None else scenario
+        if isinstance(scenario, Scenario):
+            scenario = scenario.resolve(rng)
+        self._rng = rng
+        self.noise = self.options.noise if noise is None else noise
+        c = self.client
+        if self.terrain is None or self.scenario != scenario:
+            p.resetSimulation(physicsClientId=c)
+            self._setup_engine()
+            self.shapes = ShapeCache(c)
+            self.robot = None
+            self.terrain = build_terrain(c, scenario, self.start_x)
+            self.scenario = scenario
+        if self.robot is not None:
+            p.removeBody(self.robot.body_id, physicsClientId=c)
+        self.robot = build_robot(
+            c,
+            self.shapes,
+            self.morph,
+            self.legs,
+            base_position=self._base_position(),
+            rail=self._rail(),
+        )
+        self._configure_robot()
+        self.motor_command[:] = 0.0
+        self._send_targets(np.zeros(self.n_motors))
+        self._read_state()
+
+    def _configure_robot(self) -> None:
+        c, robot, morph = self.client, self.robot, self.morph
+        assert robot is not None
+        for spec, first in zip(self.legs, range(0, len(robot.leg_joints), 3), strict=True):
+            for joint, angle in zip(
+                robot.leg_joints[first : first + 3], mid_posture(morph, spec), strict=True
+            ):
+                p.resetJointState(robot.body_id, joint, angle, physicsClientId=c)
+        for foot in robot.feet:
+            p.changeDynamics(
+                robot.body_id, foot, lateralFriction=morph.foot.friction, physicsClientId=c
+            )
+
+    def sense(self) -> np.ndarray:
+        """Sensor vector: angles mapped to [-1, 1] and foot readings, plus noise."""
+        s = self._sensors
+        s[self._angle_slots] = (self.joint_angles - self._centre) / self._half_span
+        s[self._foot_slots] = self.foot_readings
+        if self.noise > 0:
+            buf = self._noise_buf[: self.n_sensors]
+            self._rng.standard_normal(out=buf)
+            s += self.noise * buf
+        return s
+
+    def act(self, motors: np.ndarray) -> None:
+        """Servo targets from motor values in [-1, 1] (noise added, then clipped)."""
+        command = self.motor_command
+        command[:] = motors
+        if self.noise > 0:
+            buf = self._noise_buf[: self.n_motors]
+            self._rng.standard_normal(out=buf)
+            command += self.noise * buf
+        np.clip(command, -1.0, 1.0, out=command)
+        self._send_targets(command)
+
+    def _send_targets(self, command: np.ndarray) -> None:
+        """Servo targets, one call per joint: only setJointMotorControl2 takes maxVelocity.
+
+        (``changeDynamics(maxJointVelocity=...)`` is no substitute: it clamps every
+        coordinate of the body inside the solver and kicked the rail carriage to 0.8 ul/s.)
+        """
+        targets = self._centre + command * self._half_span
+        robot = self.robot
+        assert robot is not None
+        body, client, servo = robot.body_id, self.client, self.morph.servo
+        control = p.setJointMotorControl2
+        mode = p.POSITION_CONTROL
+        for joint, target in zip(robot.leg_joints, targets.tolist(), strict=True):
+            control(
+                body,
+                joint,
+                mode,
+                targetPosition=target,
+                force=servo.max_force,
+                positionGain=servo.position_gain,
+                velocityGain=servo.velocity_gain,
+                maxVelocity=servo.max_velocity,
+                physicsClientId=client,
+            )
+
+    def step(self, n: int = 10) -> None:
+        """Advance ``n`` physics steps, then read the state once."""
+        c = self.client
+        for _ in range(n):
+            p.stepSimulation(physicsClientId=c)
+        self._read_state()
+
+    def step_physics_only(self, n: int) -> None:
+        """Advance without reading state (benchmarks: the raw physics cost)."""
+        for _ in range(n):
+            p.stepSimulation(physicsClientId=self.client)
+
+    def _read_state(self) -> None:
+        raise NotImplementedError
+
+    def _read_legs(self, states: list) -> None:
+        robot = self.robot
+        assert robot is not None
+        for i, state in enumerate(states):
+            self.joint_angles[i] = state[0]
+            self.joint_velocities[i] = state[1]
+            self.joint_torques[i] = state[3]
+        c = self.client
+        links = p.getLinkStates(robot.body_id, robot.feet, physicsClientId=c)
+        for i, link in enumerate(links):
+            self._foot_pos[i] = link[4]
+            self._foot_orn[i] = link[5]
+        self.feet_z[:] = self._foot_pos[:, 2]
+        self.feet_sensors.read(self._foot_pos, self._foot_orn, self.foot_readings)
+        contacts = self.foot_contacts
+        contacts[:] = False
+        feet = robot.feet
+        for contact in p.getContactPoints(bodyA=robot.body_id, physicsClientId=c):
+            if contact[2] != robot.body_id and contact[3] in feet:
+                contacts[feet.index(contact[3])] = True
+
+    @property
+    def foot_positions(self) -> np.ndarray:
+        """World positions of the tibia link frames (FTi joints), one row per leg."""
+        return self._foot_pos
+
+    def close(self) -> None:
+        """Disconnect the client (a closed world cannot be reset again)."""
+        if self.client >= 0:
+            p.disconnect(physicsClientId=self.client)
+            self.client = -1
+
+    def __del__(self) -> None:  # pragma: no cover - interpreter shutdown order varies
+        try:
+            if getattr(self, "client", -1) >= 0 and p.isConnected(self.client):
+                p.disconnect(physicsClientId=self.client)
+        except Exception:
+            pass
+
+
+class RailWorld(World):
+    """One right leg on a body that slides along x and z (thesis Fig. 4).
+
+    The body hangs on a carriage: a prismatic x joint with Coulomb friction
+    (``rail_friction``), then a prismatic z joint whose lower limit is a stop at the
+    height where the foot, in its mid posture, just touches the ground. With the foot
+    lifted the body rests on the stop; in stance the leg pushes it up and along.
+    """
+
+    kind = "rail"
+
+    def __init__(self, leg_type: str, morph: Morphology, options: WorldOptions) -> None:
+        spec = LegSpec(label="leg", leg_type=leg_type, right=True)
+        super().__init__(f"rail:{leg_type}", morph, (spec,), options)
+        self.leg_type = leg_type
+        self.load = rail_load(morph) if options.rail_load is None else options.rail_load
+        self.stop_height = self._standing_height() + options.rail_clearance
+        self.top_height = self.stop_height + 0.15
+
+    def _base_position(self) -> tuple[float, float, float]:
+        return (0.0, 0.0, 0.0)
+
+    def _rail(self) -> RailMount:
+        return RailMount(
+            body_mass=self.load,
+            carriage_mass=self.options.carriage_mass,
+            stop_height=self.stop_height,
+            top_height=self.top_height,
+        )
+
+    def _configure_robot(self) -> None:
+        super()._configure_robot()
+        c, robot = self.client, self.robot
+        assert robot is not None
+        x_joint, z_joint = robot.slider_joints
+        p.resetJointState(robot.body_id, z_joint, self.stop_height, physicsClientId=c)
+        p.changeDynamics(
+            robot.body_id,
+            z_joint,
+            jointLowerLimit=self.stop_height,
+            jointUpperLimit=self.top_height,
+            jointLimitForce=1000.0,
+            physicsClientId=c,
+        )
+        p.setJointMotorControlArray(
+            robot.body_id,
+            [x_joint, z_joint],
+            p.VELOCITY_CONTROL,
+            targetVelocities=[0.0, 0.0],
+            forces=[self.options.rail_friction, 0.0],
+            physicsClientId=c,
+        )
+        self._state_joints = list(robot.slider_joints) + list(robot.leg_joints)
+
+    def _read_state(self) -> None:
+        robot = self.robot
+        assert robot is not None
+        states = p.getJointStates(robot.body_id, self._state_joints, physicsClientId=self.client)
+        self.body_position[0] = states[0][0]
+        self.body_position[2] = states[1][0]
+        self._read_legs(states[2:])
+
+
+class HexapodWorld(World):
+    """Six legs on a free body, R1..R3 then L1..L3; the left side mirrors the right."""
+
+    kind = "hexapod"
+
+    def __init__(self, morph: Morphology, options: WorldOptions, name: str = "hexapod") -> None:
+        legs = tuple(
+            LegSpec(label=leg, leg_type=HEXAPOD_LEG_TYPE[leg], right=leg.startswith("R"))
+            for leg in HEXAPOD_LEGS
+        )
+        super().__init__(name, morph, legs, options)
+        self.start_height = self._standing_height() + 0.001
+
+    def _base_position(self) -> tuple[float, float, float]:
+        return (0.0, 0.0, self.start_height)
+
+    def _configure_robot(self) -> None:
+        super()._configure_robot()
+        self._state_joints = list(self.robot.leg_joints)  # type: ignore[union-attr]
+
+    def _read_state(self) -> None:
+        robot = self.robot
+        assert robot is not None
+        c = self.client
+        position, orientation = p.getBasePositionAndOrientation(robot.body_id, physicsClientId=c)
+        self.body_position[:] = position
+        self.body_orientation[:] = orientation
+        states = p.getJointStates(robot.body_id, self._state_joints, physicsClientId=c)
+        self._read_legs(states)
+
+
+WORLD_KINDS = ("rail", "hexapod")
+
+
+def parse_world_name(name: str) -> tuple[str, str]:
+    """('rail', leg type) or ('hexapod', morphology) from 'rail:hind', 'hexapod[:NAME]'."""
+    kind, _, arg = str(name).partition(":")
+    if kind == "rail":
+        if arg not in LEG_TYPES:
+            raise InputError(
+                f"unknown rail leg {arg!r}{suggest(arg, LEG_TYPES)}; "
+                "expected rail:fore, rail:middle or rail:hind",
+                key="world",
+            )
+        return kind, arg
+    if kind == "hexapod":
+        return kind, arg or "thesis"
+    choices = ["rail:fore", "rail:middle", "rail:hind", "hexapod"]
+    raise InputError(
+        f"unknown world {name!r}{suggest(str(name), choices)}; "
+        "expected rail:fore|middle|hind or hexapod[:MORPHOLOGY]",
+        key="world",
+    )
+
+
+def make_world(name: str, *, morphology: str | None = None, **options) -> World:
+    """Build a world by name: ``rail:fore|middle|hind``, ``hexapod`` or ``hexapod:MORPH``.
+
+    Keyword options are :class:`WorldOptions` fields; an unknown one is an InputError.
+    """
+    fields = WorldOptions.__dataclass_fields__
+    for key in options:
+        if key not in fields:
+            raise InputError(
+                f"unknown world option{suggest(key, list(fields))}; "
+                f"expected one of {', '.join(fields)}",
+                key=key,
+            )
+    world_options = replace(WorldOptions(), **options)
+    if world_options.gui and not has_display():
+        raise InputError(
+            "--gui needs a display, and none was found (DISPLAY is not set); "
+            "use --gif to render frames headless instead"
+        )
+    kind, arg = parse_world_name(name)
+    if kind == "rail":
+        return RailWorld(arg, load_morphology(morphology or "thesis"), world_options)
+    return HexapodWorld(load_morphology(morphology or arg), world_options, name=name)
+
+
+def has_display() -> bool:
+    """Whether a window can be opened (X11 or Wayland display present)."""
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+_WORLDS: dict[tuple, World] = {}
+
+
+def shared_world(name: str, **options) -> World:
+    """The process-wide world of this name and options, built on first use and reused."""
+    key = (name, tuple(sorted(options.items())))
+    world = _WORLDS.get(key)
+    if world is None or world.client < 0:
+        world = _WORLDS[key] = make_world(name, **options)
+    return world
