@@ -1,0 +1,37 @@
+"""ENS3 evolution: operators, Poisson selection, the generation loop, run store, CLI.
+
+Public API (imported lazily, so ``ens3`` starts fast)::
+
+    evolve(config_path, out, jobs=2)      start a run      (evo.api)
+    resume(run_dir)                        continue a run   (evo.api)
+    run_status(run_dir)                    summary text     (evo.api)
+    select(fitness, N, gamma, rng, ...)    offspring counts (evo.selection)
+    vary(net, variation, restrictions, mode, rng)           (evo.variation)
+    RunConfig, load_config                 the config       (evo.config, evo.configfile)
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+_EXPORTS = {
+    "evolve": "evo.api",
+    "resume": "evo.api",
+    "run_status": "evo.api",
+    "select": "evo.selection",
+    "selection_rates": "evo.selection",
+    "vary": "evo.variation",
+    "RunConfig": "evo.config",
+    "load_config": "evo.configfile",
+    "Evolution": "evo.run",
+    "Evaluator": "evo.evaluate",
+    "reference_table": "evo.options",
+}
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str) -> Any:
+    if name in _EXPORTS:
+        return getattr(importlib.import_module(_EXPORTS[name]), name)
+    raise AttributeError(f"module 'evo' has no attribute {name!r}")

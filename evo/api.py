@@ -1,0 +1,93 @@
+"""The library calls behind the CLI: start, resume and summarise runs.
+
+A notebook does what ``ens3 evolve`` does with::
+
+    from evo import evolve
+    state = evolve("configs/quickstart.yaml", "runs/quickstart", jobs=2)
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+from evo.evaluate import Evaluator
+from evo.run import Evolution, start_run
+from evo.setup import prepare
+from evo.store import RunState, RunStore, read_log
+from nets.errors import InputError
+
+
+def evolve(
+    config_path: str | Path,
+    out: str | Path,
+    *,
+    overrides: dict[str, Any] | None = None,
+    jobs: int = 1,
+    backend: str = "loky",
+    scheduler: str | None = None,
+    progress: bool = False,
+) -> RunState:
+    """Validate the config, create the run directory ``out`` and run it."""
+    prepared = prepare(config_path, overrides)
+    RunStore.check_new(out)
+    with Evaluator(jobs, backend, scheduler) as evaluator:
+        store, state = start_run(prepared, out)
+        return Evolution(store, state, evaluator, progress=progress).run()
+
+
+def resume(
+    run_dir: str | Path,
+    *,
+    generations: int | None = None,
+    jobs: int = 1,
+    backend: str = "loky",
+    scheduler: str | None = None,
+    progress: bool = False,
+) -> RunState:
+    """Continue a run from its last checkpoint (optionally with a new generation limit)."""
+    store, state = RunStore.open(run_dir)
+    if generations is not None:
+        if generations < 1:
+            raise InputError(f"expected an integer >= 1, got {generations}", key="--generations")
+        state.base_config = replace(state.base_config, generations=generations)
+        state.config = replace(state.config, generations=generations)
+        state.finished = False
+    with Evaluator(jobs, backend, scheduler) as evaluator:
+        evolution = Evolution(store, state, evaluator, progress=progress)
+        evolution.event(
+            f"resumed after generation {state.generation}"
+            + (f" with generations={generations}" if generations else "")
+        )
+        return evolution.run()
+
+
+def run_status(run_dir: str | Path) -> str:
+    """A few lines summarising a run directory."""
+    store, state = RunStore.open(run_dir)
+    config = state.config
+    rows = read_log(store.path)
+    lines = [
+        f"run        {store.path}",
+        f"world      {config.world}; scenarios {', '.join(config.scenarios)}",
+        f"seeds      {', '.join(str(s) for s in config.seeds)}",
+        f"state      {'finished' if state.finished else 'not finished'}; "
+        f"generations done {state.generation + 1}"
+        + (f" of {config.generations}" if config.generations else " (no limit)"),
+    ]
+    if rows:
+        last = rows[-1]
+        best = max(rows, key=lambda r: float(r["best_fitness"] or "-inf"))
+        seconds = sum(float(r["seconds"]) for r in rows)
+        lines += [
+            f"last       generation {last['generation']}: population {last['population']}, "
+            f"best {last['best_fitness']}, mean {last['mean_fitness']}, "
+            f"best net {last['best_hidden']} hidden / {last['best_synapses']} synapses",
+            f"best ever  {best['best_fitness']} in generation {best['generation']} "
+            f"({store.best_of(int(best['generation'])).relative_to(store.path)})",
+            f"time       {seconds:.0f} s evaluated over {len(rows)} generations",
+        ]
+    if state.events:
+        lines.append(f"last event {state.events[-1]}")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,97 @@
+"""``ens3 evolve`` and ``ens3 status``: argument parsing and printing only."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from evo.evaluate import BACKENDS
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    evolve = subparsers.add_parser(
+        "evolve",
+        help="run ENS3 evolution from a YAML config (or resume a run)",
+        description="Run ENS3 evolution. With no generation limit it runs until Ctrl-C, "
+        "which stops cleanly after the last checkpoint (exit 0).",
+    )
+    evolve.add_argument("config", nargs="?", help="run config (YAML)")
+    evolve.add_argument("--out", help="run directory to create (default runs/<config name>)")
+    evolve.add_argument("--resume", metavar="DIR", help="continue the run in DIR")
+    evolve.add_argument("--seed", type=int, help="override the config's seed")
+    evolve.add_argument("--generations", type=int, help="override the generation limit")
+    evolve.add_argument("--jobs", type=int, default=1, help="parallel workers (default 1)")
+    evolve.add_argument(
+        "--backend",
+        choices=BACKENDS,
+        default="loky",
+        help="joblib backend for --jobs (default loky)",
+    )
+    evolve.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="dask scheduler address, e.g. tcp://host:8786 (--backend dask)",
+    )
+    evolve.add_argument("--no-progress", action="store_true", help="no progress bar")
+    evolve.add_argument(
+        "--describe-config",
+        action="store_true",
+        help="print the table of config keys and defaults, then exit",
+    )
+    evolve.set_defaults(func=evolve_command)
+
+    status = subparsers.add_parser("status", help="summarise a run directory")
+    status.add_argument("run", metavar="DIR")
+    status.set_defaults(func=status_command)
+
+
+def evolve_command(args: argparse.Namespace) -> int:
+    from evo.api import evolve, resume
+    from evo.options import reference_table
+    from nets.errors import InputError
+
+    if args.describe_config:
+        print(reference_table(), end="")
+        return 0
+    if args.jobs < 1:
+        raise InputError(f"expected an integer >= 1, got {args.jobs}", key="--jobs")
+    if args.scheduler and args.backend != "dask":
+        raise InputError("--scheduler needs --backend dask", key="--scheduler")
+    parallel = {
+        "jobs": args.jobs,
+        "backend": args.backend,
+        "scheduler": args.scheduler,
+        "progress": not args.no_progress and sys.stderr.isatty(),
+    }
+    if args.resume:
+        if args.config or args.out or args.seed is not None:
+            raise InputError(
+                "--resume takes the run's own config; drop CONFIG, --out and --seed", key="--resume"
+            )
+        state = resume(args.resume, generations=args.generations, **parallel)
+        out = args.resume
+    else:
+        if not args.config:
+            raise InputError("give a CONFIG.yaml to start a run, or --resume DIR", key="config")
+        overrides = {
+            k: v
+            for k, v in (("seed", args.seed), ("generations", args.generations))
+            if v is not None
+        }
+        out = args.out or str(Path("runs") / Path(args.config).stem)
+        state = evolve(args.config, out, overrides=overrides, **parallel)
+    best = state.log_rows[-1] if state.log_rows else None
+    if best:
+        print(
+            f"{out}: generation {best['generation']}, best fitness {best['best_fitness']:.4g}, "
+            f"best net {out}/best.yaml"
+        )
+    return 0
+
+
+def status_command(args: argparse.Namespace) -> int:
+    from evo.api import run_status
+
+    print(run_status(args.run), end="")
+    return 0

@@ -1,0 +1,206 @@
+"""The run configuration: kw-only dataclasses, one attribute docstring per key.
+
+These classes are the single table of options: :mod:`evo.options` reads their fields,
+defaults, metadata and docstrings to validate YAML files (:mod:`evo.configfile`), to
+print ``ens3 evolve --describe-config`` and to check the README's config reference.
+
+Numeric keys marked schedulable may hold a :class:`~evo.schedule.Schedule` until
+:meth:`RunConfig.at` resolves them for one generation. Keys marked ``live`` may be
+changed during a run through ``control.yaml``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields, is_dataclass, replace
+from typing import Any
+
+from evo.schedule import Schedule, value_at
+
+WORLDS_WITHOUT_PHYSICS = ("none",)
+
+
+def option(
+    default: Any = None,
+    *,
+    factory: Any = None,
+    min: float | None = None,  # noqa: A002 - reads like the table it fills
+    max: float | None = None,  # noqa: A002
+    choices: tuple[str, ...] | None = None,
+    live: bool = True,
+    schedulable: bool = True,
+) -> Any:
+    """A dataclass field with validation metadata (range, choices, live, schedulable)."""
+    metadata = {
+        "min": min,
+        "max": max,
+        "choices": choices,
+        "live": live,
+        "schedulable": schedulable,
+    }
+    if factory is not None:
+        return field(default_factory=factory, metadata=metadata)
+    return field(default=default, metadata=metadata)
+
+
+@dataclass(frozen=True, kw_only=True)
+class WeightChange:
+    probability: float = option(0.3, min=0, max=1)
+    """Chance that each unprotected synapse's weight is perturbed."""
+    sigma: float = option(1.0, min=0)
+    """Standard deviation of the gaussian weight perturbation."""
+    limit: float = option(20.0, min=0)
+    """Weights stay in [-limit, limit]: a change that would leave it shrinks |w| instead."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class BiasChange:
+    probability: float = option(0.2, min=0, max=1)
+    """Chance that each unprotected non-input neuron's bias is perturbed."""
+    sigma: float = option(0.5, min=0)
+    """Standard deviation of the gaussian bias perturbation."""
+    limit: float = option(10.0, min=0)
+    """Biases stay in [-limit, limit] by the same shrink rule as weights (sign kept)."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class InsertSynapse:
+    probability: float = option(0.1, min=0, max=1)
+    """Chance that each missing allowed synapse (source, target) is added."""
+    sigma: float = option(1.0, min=0)
+    """Standard deviation of a new synapse's weight (mean 0)."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class InsertNeuron:
+    probability: float = option(0.1, min=0, max=1)
+    """One draw per existing neuron: chance that it spawns a new hidden neuron."""
+    connectivity: float = option(0.5, min=0, max=1)
+    """Chance that the new neuron gets a synapse to, and one from, each other neuron."""
+    max_hidden: int = option(5, min=0)
+    """No neuron is inserted into a net that already has this many hidden neurons."""
+    sigma: float = option(1.0, min=0)
+    """Standard deviation of the new neuron's synapse weights."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class DeleteSynapse:
+    probability: float = option(0.1, min=0, max=1)
+    """Chance that each unprotected synapse is removed (hidden neurons left isolated go too)."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class DeleteNeuron:
+    probability: float = option(0.1, min=0, max=1)
+    """Chance that each unprotected hidden neuron is removed with its synapses."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class Variation:
+    weight: WeightChange = option(factory=WeightChange)
+    """Weight change operator."""
+    bias: BiasChange = option(factory=BiasChange)
+    """Bias change operator."""
+    insert_synapse: InsertSynapse = option(factory=InsertSynapse)
+    """Synapse insertion operator."""
+    insert_neuron: InsertNeuron = option(factory=InsertNeuron)
+    """Neuron insertion operator."""
+    delete_synapse: DeleteSynapse = option(factory=DeleteSynapse)
+    """Synapse deletion operator."""
+    delete_neuron: DeleteNeuron = option(factory=DeleteNeuron)
+    """Neuron deletion operator."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class Restrictions:
+    no_sensor_feedback: bool = option(False)
+    """Forbid synapses out of input neurons: a controller without sensory feedback."""
+    no_self_connections: bool = option(False)
+    """Forbid synapses from a neuron to itself."""
+    no_sensor_to_motor: bool = option(False)
+    """Forbid direct synapses from input neurons to output neurons."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class Population:
+    size: int = option(35, min=1)
+    """Target population size N: the expected number of individuals after selection."""
+    pressure: float = option(0.55, min=0)
+    """Selection pressure gamma (EvoSun's BirthGamma)."""
+    selection: str = option("gap", choices=("gap", "rank"))
+    """Poisson means from fitness gaps (EvoSun) or from ranks."""
+    keep_best: int = option(1, min=0)
+    """Elitism: the best this many individuals always survive."""
+    min_size: int = option(5, min=1)
+    """Lower bound on the population size; missing places go to the best."""
+    max_size: int = option(100, min=1)
+    """Upper bound on the population size; surplus places are taken from the worst."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class Cost:
+    neuron: float = option(0.0, min=0)
+    """Fitness cost per hidden neuron (EvoSun's constructor default was 2.5)."""
+    synapse: float = option(0.0, min=0)
+    """Fitness cost per synapse (EvoSun's constructor default was 4.5)."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class SeedRef:
+    """One seed net: ``seed:NAME`` (with optional params) or a net file path."""
+
+    net: str
+    params: dict[str, Any] = field(default_factory=dict)
+
+    def __str__(self) -> str:
+        if not self.params:
+            return self.net
+        return f"{self.net} " + " ".join(f"{k}={v}" for k, v in self.params.items())
+
+
+@dataclass(frozen=True, kw_only=True)
+class RunConfig:
+    world: str = option("rail:hind", live=False)
+    """'rail:fore', 'rail:middle', 'rail:hind', 'hexapod', or 'none' (no physics, see README)."""
+    seeds: tuple[SeedRef, ...] = option((SeedRef(net="seed:empty"),), live=False)
+    """Start nets: 'seed:NAME', a net file, or {net: ..., params: {...}}; several allowed."""
+    scenarios: tuple[str, ...] = option(("flat",), live=False)
+    """Scenario names every individual is evaluated on."""
+    steps: int = option(200, min=1)
+    """Net updates per trial (the executor's 'cycles')."""
+    warmup: int = option(20, min=0)
+    """Net updates before fitness is accumulated."""
+    trials: int = option(1, min=1)
+    """Trials per scenario and individual (each with its own noise)."""
+    noise: float = option(0.02, min=0)
+    """Standard deviation of the gaussian sensor and motor noise."""
+    seed: int = option(0, min=0, live=False, schedulable=False)
+    """Run seed: all randomness derives from it."""
+    generations: int | None = option(None, min=1, schedulable=False)
+    """Number of generations to run; null = until stopped (Ctrl-C)."""
+    mode: str = option("structure", choices=("structure", "parameters"))
+    """'structure': all operators; 'parameters': weight and bias changes only."""
+    fitness: dict[str, float] = option(factory=dict)
+    """Weight per fitness term (term: weight); empty = the world's default weights."""
+    cost: Cost = option(factory=Cost)
+    """Costs subtracted from fitness."""
+    population: Population = option(factory=Population)
+    """Population size and selection."""
+    variation: Variation = option(factory=Variation)
+    """Variation operators."""
+    restrictions: Restrictions = option(factory=Restrictions)
+    """Classes of synapses evolution may not create."""
+
+    def at(self, generation: int) -> RunConfig:
+        """This config with every schedule replaced by its value at ``generation``."""
+        return _resolve(self, generation)
+
+
+def _resolve(obj: Any, generation: int) -> Any:
+    if isinstance(obj, Schedule):
+        return obj.at(generation)
+    if is_dataclass(obj) and not isinstance(obj, type):
+        changes = {f.name: _resolve(getattr(obj, f.name), generation) for f in fields(obj)}
+        return replace(obj, **changes)
+    if isinstance(obj, dict):
+        return {k: _resolve(v, generation) for k, v in obj.items()}
+    return value_at(obj, generation)

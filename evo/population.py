@@ -1,0 +1,102 @@
+"""Individuals and reproduction: who is in the population, where they came from.
+
+An individual keeps its id, parent id and generation of birth (age = generation - born)
+for the lineage, and its latest evaluation. Reproduction after selection: an individual
+drawn k >= 1 survives unchanged and adds k - 1 copies, each varied with its own
+generator derived from (run seed, generation, child id), so a child is the same whatever
+order children are made in.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from evo.config import RunConfig
+from evo.variation import vary
+from nets import Net
+
+VARIATION_STREAM = 2
+SELECTION_STREAM = 1
+
+
+@dataclass(frozen=True, kw_only=True)
+class Individual:
+    id: int
+    net: Net
+    parent: int | None
+    """Id of the individual this one was copied from (None for seed nets)."""
+    born: int
+    """Generation in which it was created."""
+    fitness: float = math.nan
+    """Fitness of the latest evaluation (NaN before evaluation or if it failed)."""
+    terms: dict[str, float] = field(default_factory=dict)
+    """Mean fitness terms of the latest evaluation."""
+    error: str | None = None
+    """Why the latest evaluation failed, if it did."""
+
+    @property
+    def failed(self) -> bool:
+        return self.error is not None
+
+    def age(self, generation: int) -> int:
+        return generation - self.born
+
+
+def variation_rng(run_seed: int, generation: int, child_id: int) -> np.random.Generator:
+    return np.random.default_rng(
+        np.random.SeedSequence([run_seed, VARIATION_STREAM, generation, child_id])
+    )
+
+
+def selection_rng(run_seed: int, generation: int) -> np.random.Generator:
+    return np.random.default_rng(np.random.SeedSequence([run_seed, SELECTION_STREAM, generation]))
+
+
+def initial_population(seeds: Sequence[Net], config: RunConfig) -> list[Individual]:
+    """Generation 0: every seed net once, then varied copies of the seeds, in turn, up to N."""
+    resolved = config.at(0)
+    population = [Individual(id=i + 1, net=net, parent=None, born=0) for i, net in enumerate(seeds)]
+    next_id = len(population) + 1
+    while len(population) < resolved.population.size:
+        source = population[(next_id - 1) % len(seeds)]
+        net = vary(
+            source.net,
+            resolved.variation,
+            resolved.restrictions,
+            resolved.mode,
+            variation_rng(resolved.seed, 0, next_id),
+        )
+        population.append(Individual(id=next_id, net=net, parent=source.id, born=0))
+        next_id += 1
+    return population
+
+
+def reproduce(
+    population: Sequence[Individual],
+    counts: Sequence[int],
+    generation: int,
+    next_id: int,
+    config: RunConfig,
+) -> tuple[list[Individual], int]:
+    """The next population (survivors, then their varied copies) and the next free id.
+
+    ``config`` must be resolved for ``generation`` (the generation being born).
+    """
+    survivors = [ind for ind, k in zip(population, counts, strict=True) if k >= 1]
+    children = []
+    for parent, k in zip(population, counts, strict=True):
+        for _ in range(int(k) - 1):
+            net = vary(
+                parent.net,
+                config.variation,
+                config.restrictions,
+                config.mode,
+                variation_rng(config.seed, generation, next_id),
+            )
+            children.append(Individual(id=next_id, net=net, parent=parent.id, born=generation))
+            next_id += 1
+    return survivors + children, next_id

@@ -1,0 +1,310 @@
+"""The ENS3 generation loop: reproduce + vary, evaluate, select, log, checkpoint.
+
+One generation g, in EvoSun's order::
+
+    control.yaml changes applied          (live keys, logged)
+    population = reproduce(select(previous population), varied)     (g > 0)
+    evaluate every individual, parents included (fitness is noisy)
+    log row, best net, lineage; checkpoint                          (atomic)
+
+All randomness derives from the run seed: selection from (seed, g), each child's
+variation from (seed, g, child id), each trial from (seed, g, individual, scenario,
+trial). No generator state is carried between generations, so a resumed run continues
+exactly as the uninterrupted one would have.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from evo.config import RunConfig
+from evo.control import apply_control, changes, control_text
+from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, trial_seed
+from evo.population import Individual, initial_population, reproduce, selection_rng
+from evo.selection import select
+from evo.setup import Prepared, check_semantics
+from evo.store import RunState, RunStore
+from evo.tasks import task_terms
+from nets.errors import InputError
+
+PLOT_INTERVAL = 20.0
+"""Seconds between redraws of fitness.png during a run (always drawn at the end)."""
+
+
+def start_run(prepared: Prepared, out: str | Path) -> tuple[RunStore, RunState]:
+    """Create the run directory for a validated config (InputError if ``out`` is taken)."""
+    RunStore.check_new(out)
+    store = RunStore(out)
+    state = RunState(
+        config=prepared.config, base_config=prepared.config, seeds=list(prepared.seeds)
+    )
+    text = control_text(prepared.config)
+    state.control_text = text
+    store.create(state, prepared.config_text, text)
+    return store, state
+
+
+def weights_of(config: RunConfig) -> dict[str, float]:
+    _, defaults = task_terms(config.world)
+    return dict(config.fitness) if config.fitness else dict(defaults)
+
+
+class Evolution:
+    """Runs generations of one run directory until the limit, a stop, or Ctrl-C."""
+
+    def __init__(
+        self,
+        store: RunStore,
+        state: RunState,
+        evaluator: Evaluator,
+        *,
+        progress: bool = True,
+        echo: Callable[[str], None] | None = None,
+    ) -> None:
+        self.store = store
+        self.state = state
+        self.evaluator = evaluator
+        self.progress = progress
+        self.echo = echo or (lambda line: print(line, file=sys.stderr, flush=True))
+        self.evaluator.log = self.event
+        self.terms, _ = task_terms(state.config.world)
+        self._last_plot = 0.0
+        self.seconds_evaluating = 0.0
+        self.seconds_total = 0.0
+
+    # ---- the loop ------------------------------------------------------------------
+    def run(self) -> RunState:
+        """Run to the generation limit; Ctrl-C stops after the last complete checkpoint."""
+        state = self.state
+        try:
+            while not state.finished:
+                generation = state.generation + 1
+                self.apply_control(generation)
+                limit = state.config.generations
+                if limit is not None and generation >= limit:
+                    state.finished = True
+                    self.event(f"finished after generation {state.generation}")
+                    self.store.write_logs(state, list(self.terms))
+                    self.store.save_checkpoint(state)
+                    break
+                self.step(generation)
+        except KeyboardInterrupt:
+            self.echo("")
+            self.event(f"interrupted; last complete generation {state.generation}")
+            self.store.write_logs(state, list(self.terms))
+        self.finish()
+        return state
+
+    def step(self, generation: int) -> None:
+        """Make, evaluate and record one generation (then checkpoint)."""
+        started = time.perf_counter()
+        state = self.state
+        config = state.config.at(generation)
+        if generation == 0:
+            population = initial_population(state.seeds, state.config)
+            state.next_id = max(ind.id for ind in population) + 1
+        else:
+            fitness = np.array([ind.fitness for ind in state.population])
+            pop = config.population
+            counts = select(
+                fitness,
+                pop.size,
+                pop.pressure,
+                selection_rng(config.seed, generation),
+                method=pop.selection,
+                keep_best=pop.keep_best,
+                min_size=pop.min_size,
+                max_size=pop.max_size,
+            )
+            population, state.next_id = reproduce(
+                state.population, counts, generation, state.next_id, config
+            )
+        evaluated_at = time.perf_counter()
+        population, evaluations = self.evaluate(population, config, generation)
+        self.seconds_evaluating += time.perf_counter() - evaluated_at
+        state.population = population
+        state.generation = generation
+        self.record(generation, config, evaluations, time.perf_counter() - started)
+        self.store.save_checkpoint(state)
+        self.seconds_total += time.perf_counter() - started
+
+    # ---- evaluation -------------------------------------------------------------------
+    def evaluate(
+        self, population: list[Individual], config: RunConfig, generation: int
+    ) -> tuple[list[Individual], int]:
+        jobs = [
+            TrialJob(
+                individual=ind.id,
+                world=config.world,
+                net=ind.net,
+                scenario=scenario,
+                trial=trial,
+                steps=config.steps,
+                warmup=config.warmup,
+                noise=config.noise,
+                seed=trial_seed(config.seed, generation, ind.id, s, trial),
+            )
+            for ind in population
+            for s, scenario in enumerate(config.scenarios)
+            for trial in range(config.trials)
+        ]
+        reports: dict[int, list[TrialReport]] = {ind.id: [] for ind in population}
+        best = -math.inf
+        bar = self._bar(len(jobs), generation)
+        per_individual = len(config.scenarios) * config.trials
+        by_id = {ind.id: ind for ind in population}
+        weights = weights_of(config)
+        for report in self.evaluator.run(jobs):
+            reports[report.individual].append(report)
+            if len(reports[report.individual]) == per_individual and bar is not None:
+                value, _, _ = self._fitness(
+                    by_id[report.individual], reports[report.individual], weights, config
+                )
+                if math.isfinite(value) and value > best:
+                    best = value
+                    bar.set_postfix_str(f"best {best:.4g}", refresh=False)
+            if bar is not None:
+                bar.update(1)
+        if bar is not None:
+            bar.close()
+        evaluated = []
+        for ind in population:
+            value, terms, error = self._fitness(ind, reports[ind.id], weights, config)
+            if error:
+                self.event(f"generation {generation}: individual {ind.id} failed: {error}")
+            evaluated.append(replace(ind, fitness=value, terms=terms, error=error))
+        return evaluated, len(jobs)
+
+    @staticmethod
+    def _fitness(
+        ind: Individual, reports: list[TrialReport], weights: dict[str, float], config: RunConfig
+    ) -> tuple[float, dict[str, float], str | None]:
+        return fitness_of(reports, weights, ind.net.size, config.cost.neuron, config.cost.synapse)
+
+    def _bar(self, total: int, generation: int):  # noqa: ANN202 - tqdm or None
+        if not self.progress:
+            return None
+        from tqdm import tqdm
+
+        return tqdm(
+            total=total,
+            desc=f"gen {generation}",
+            unit="trial",
+            leave=False,
+            file=sys.stderr,
+            dynamic_ncols=True,
+        )
+
+    # ---- recording -------------------------------------------------------------------
+    def record(self, generation: int, config: RunConfig, evaluations: int, seconds: float) -> None:
+        state = self.state
+        population = state.population
+        alive = [ind for ind in population if not ind.failed]
+        values = np.array([ind.fitness for ind in alive]) if alive else np.array([math.nan])
+        best = max(alive, key=lambda ind: ind.fitness) if alive else None
+        row = {
+            "generation": generation,
+            "population": len(population),
+            "best_fitness": float(values.max()),
+            "mean_fitness": float(values.mean()),
+            "median_fitness": float(np.median(values)),
+            "best_hidden": best.net.size[0] if best else None,
+            "best_synapses": best.net.size[1] if best else None,
+            "best_id": best.id if best else None,
+            "best_age": best.age(generation) if best else None,
+            "failed": len(population) - len(alive),
+            "evaluations": evaluations,
+            "seconds": round(seconds, 3),
+        }
+        if best is not None:
+            row.update({f"best_{k}": v for k, v in best.terms.items()})
+        state.log_rows.append(row)
+        state.lineage_rows.extend(
+            {
+                "id": ind.id,
+                "parent": ind.parent,
+                "born": ind.born,
+                "hidden": ind.net.size[0],
+                "synapses": ind.net.size[1],
+                "fitness": ind.fitness,
+            }
+            for ind in population
+            if ind.born == generation
+        )
+        if best is not None:
+            net = replace(
+                best.net,
+                meta={
+                    **best.net.meta,
+                    "generation": generation,
+                    "individual": best.id,
+                    "parent": best.parent,
+                    "fitness": best.fitness,
+                    "terms": dict(best.terms),
+                },
+            )
+            self.store.save_best(net, generation)
+        self.store.write_logs(state, list(self.terms))
+        size = f"{row['best_hidden']}/{row['best_synapses']}" if best else "-"
+        self.echo(
+            f"gen {generation:4d}  pop {len(population):3d}  best {row['best_fitness']:9.4g}"
+            f"  mean {row['mean_fitness']:9.4g}  hidden/synapses {size:>7}"
+            f"  {seconds:6.1f} s"
+        )
+        if time.monotonic() - self._last_plot > PLOT_INTERVAL:
+            self.plot()
+
+    def event(self, message: str) -> None:
+        """A line for events.log (written with the next log update) and stderr."""
+        self.state.events.append(message)
+        self.echo(f"ens3: {message}")
+
+    def apply_control(self, generation: int) -> None:
+        """Apply control.yaml if its text changed since it was last read."""
+        state = self.state
+        try:
+            text = self.store.control.read_text(encoding="utf-8")
+        except OSError:
+            return
+        if text == state.control_text:
+            return
+        state.control_text = text
+        try:
+            new = apply_control(self.store.control, state.base_config)
+            check_semantics(new, file=self.store.control)
+        except InputError as err:
+            self.event(f"generation {generation}: control.yaml ignored: {err}")
+            return
+        for line in changes(state.config, new):
+            self.event(f"generation {generation}: control.yaml: {line}")
+        state.config = new
+
+    def plot(self) -> None:
+        from evo.plot import plot_fitness
+
+        plot_fitness(self.state.log_rows, self.store / "fitness.png")
+        self._last_plot = time.monotonic()
+
+    def finish(self) -> None:
+        """Final plot and replay of the best net (after a limit, a stop or Ctrl-C)."""
+        if not self.state.log_rows:
+            return
+        self.plot()
+        try:
+            from evo.replay import write_replay
+
+            write_replay(self.store, self.state)
+        except KeyboardInterrupt:
+            self.echo("ens3: replay skipped")
+
+
+def best_individual(state: RunState) -> Individual | None:
+    alive = [ind for ind in state.population if not ind.failed]
+    return max(alive, key=lambda ind: ind.fitness) if alive else None

@@ -1,0 +1,40 @@
+"""Piecewise-constant schedules over generations, for any numeric config key.
+
+``{0: 0.3, 50: 0.1}`` or ``[[0, 0.3], [50, 0.1]]`` means 0.3 from generation 0 and 0.1
+from generation 50 on (the thesis lowered mutation and raised the forward-movement
+weight as evolution went on). Before the first listed generation the first value holds.
+"""
+
+from __future__ import annotations
+
+import bisect
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Schedule:
+    """Sorted (generation, value) steps; ``at(g)`` is the value of the last step <= g."""
+
+    points: tuple[tuple[int, float], ...]
+
+    def __post_init__(self) -> None:
+        if not self.points:
+            raise ValueError("a schedule needs at least one (generation, value) point")
+        object.__setattr__(self, "points", tuple(sorted(self.points)))
+
+    def at(self, generation: int) -> float:
+        starts = [g for g, _ in self.points]
+        index = max(bisect.bisect_right(starts, generation) - 1, 0)
+        return self.points[index][1]
+
+    def to_data(self) -> dict[int, float]:
+        """The plain mapping form, as written in YAML."""
+        return {g: v for g, v in self.points}
+
+    def __str__(self) -> str:
+        return "{" + ", ".join(f"{g}: {v}" for g, v in self.points) + "}"
+
+
+def value_at(value: object, generation: int) -> object:
+    """``value.at(generation)`` for a schedule, the value itself otherwise."""
+    return value.at(generation) if isinstance(value, Schedule) else value

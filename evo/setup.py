@@ -1,0 +1,99 @@
+"""Everything checked before a run writes its first byte: world, scenarios, terms, seeds.
+
+:func:`prepare` reads a config file and returns the config, the seed nets and the text
+to copy into the run directory, or raises one :class:`~nets.errors.InputError` naming
+the file, the key and what was expected.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from evo.config import RunConfig
+from evo.configfile import load_config
+from evo.tasks import check_world, interface_of, scenario_names, task_terms
+from nets import Net, resolve_net
+from nets.errors import InputError
+from nets.resolve import SEED_PREFIX
+from nets.seeds import seed_spec
+from nets.yamlio import suggest
+
+
+@dataclass(frozen=True)
+class Prepared:
+    config: RunConfig
+    seeds: list[Net]
+    config_text: str
+
+
+def prepare(path: str | Path, overrides: dict[str, Any] | None = None) -> Prepared:
+    """Read and fully validate a run config; nothing is written."""
+    path = Path(path)
+    config = load_config(path, overrides)
+    check_semantics(config, file=path)
+    seeds = resolve_seeds(config, file=path)
+    text = path.read_text(encoding="utf-8")
+    if overrides:
+        given = ", ".join(f"{k}={v}" for k, v in overrides.items())
+        text = f"# command-line overrides: {given}\n" + text
+    return Prepared(config=config, seeds=seeds, config_text=text)
+
+
+def check_semantics(config: RunConfig, *, file: str | Path) -> None:
+    """World, scenario and fitness-term names (also re-checked for control.yaml changes)."""
+    try:
+        check_world(config.world)
+    except InputError as err:
+        raise InputError(err.message, file=file, key="world") from None
+    known = scenario_names(config.world)
+    for index, name in enumerate(config.scenarios):
+        if name not in known:
+            raise InputError(
+                f"unknown scenario {name!r}{suggest(name, known)}; known: {', '.join(known)}",
+                file=file,
+                key=f"scenarios[{index}]",
+            )
+    terms, _ = task_terms(config.world)
+    for term in config.fitness:
+        if term not in terms:
+            raise InputError(
+                f"unknown fitness term {term!r}{suggest(term, terms)}; "
+                f"the {config.world!r} world reports {', '.join(terms)}",
+                file=file,
+                key=f"fitness.{term}",
+            )
+
+
+def resolve_seeds(config: RunConfig, *, file: str | Path) -> list[Net]:
+    """Build or load every seed net and check it fits the world's sensors and motors."""
+    sensors, motors = interface_of(config.world)
+    nets = []
+    for index, ref in enumerate(config.seeds):
+        key = f"seeds[{index}]"
+        params = dict(ref.params)
+        try:
+            if ref.net.startswith(SEED_PREFIX):
+                spec = seed_spec(ref.net[len(SEED_PREFIX) :])
+                if "world" in spec.defaults and "world" not in params:
+                    params["world"] = "rail" if config.world == "none" else config.world
+            elif not Path(ref.net).exists():
+                raise InputError(f"net file {ref.net} not found; expected a net file or seed:NAME")
+            net = resolve_net(ref.net, params)
+        except InputError as err:
+            raise InputError(
+                err.message,
+                file=err.file or file,
+                line=err.line,
+                key=key if err.file is None else err.key,
+            ) from None
+        if len(net.inputs) != len(sensors) or len(net.outputs) != len(motors):
+            raise InputError(
+                f"{ref} has {len(net.inputs)} inputs and {len(net.outputs)} outputs; the "
+                f"{config.world!r} world needs {len(sensors)} and {len(motors)}",
+                file=file,
+                key=key,
+            )
+        nets.append(net)
+    return nets

@@ -1,0 +1,251 @@
+"""Evaluation tasks: what one trial of a net is, behind a small interface.
+
+A task runs one net for one trial on one scenario and returns the trial's fitness terms.
+Two kinds exist:
+
+* :class:`SimTask` - a pybullet world of :mod:`sim` (``rail:fore|middle|hind``,
+  ``hexapod``), driven by :func:`sim.executor.run_trial`;
+* :class:`KinematicLegTask` - ``world: none``: no physics at all, a kinematic stand-in
+  for one rail leg (see its docstring). It runs a trial in about a millisecond, so it
+  serves fast tests and quick looks at what evolution does with a net's dynamics.
+
+Workers build a task once (per process and thread) with :func:`task_for` and reuse it.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+import numpy as np
+
+from nets import Net, compile_net
+from nets.errors import InputError
+from nets.interface import LEG_MOTORS, LEG_SENSORS, interface_for
+from nets.yamlio import suggest
+
+NO_PHYSICS = "none"
+
+
+class Task(Protocol):
+    """What the evaluator needs from a world."""
+
+    terms: tuple[str, ...]
+    """Names of the fitness terms a trial returns."""
+    default_weights: Mapping[str, float]
+    """Fitness weights used when the config's ``fitness`` mapping is empty."""
+
+    def run_trial(
+        self,
+        net: Net,
+        scenario: str,
+        *,
+        steps: int,
+        warmup: int,
+        noise: float,
+        seed: int,
+        record: bool = False,
+    ) -> TrialOutcome: ...
+
+
+@dataclass(frozen=True)
+class TrialOutcome:
+    """The fitness terms of one trial, and (when recorded) per-step traces."""
+
+    terms: dict[str, float]
+    traces: dict[str, list[float]] | None = None
+
+
+# ---- world: none ---------------------------------------------------------------------
+KINEMATIC_GROUND = {"flat": 0.0, "high-ground": 0.3, "low-ground": -0.3}
+"""Scenarios of ``world: none``: the CTr angle below which the foot touches the ground."""
+
+
+class KinematicLegTask:
+    """``world: none``: a rail leg reduced to kinematics, for tests and net dynamics.
+
+    The net has the rail interface (inputs TC, CTr, FTi angle and foot contact; outputs
+    the three motors). Each step the joint angles follow the motor commands through a
+    first-order lag (``angle += 0.5 * (motor - angle)``); the foot touches the ground
+    while the CTr angle is below the scenario's ground level; while it touches, a
+    backward TC movement (positive angle change) moves the body forward by
+    ``STRIDE * change`` and a forward one drags it back. Terms:
+
+    * ``forward_distance``: body displacement after warm-up (thesis units, ~m);
+    * ``oscillation``: mean absolute change of the motor commands per step;
+    * ``amplitude``: mean over motors of the commands' standard deviation.
+
+    Sensors and motors get gaussian noise of standard deviation ``noise``.
+    """
+
+    terms = ("forward_distance", "oscillation", "amplitude")
+    default_weights: Mapping[str, float] = {"forward_distance": 1.0}
+    STRIDE = 0.1
+    LAG = 0.5
+
+    def run_trial(
+        self,
+        net: Net,
+        scenario: str,
+        *,
+        steps: int,
+        warmup: int,
+        noise: float,
+        seed: int,
+        record: bool = False,
+    ) -> TrialOutcome:
+        rng = np.random.default_rng(seed)
+        ground = KINEMATIC_GROUND[scenario]
+        controller = compile_net(net)
+        controller.reset()
+        angles = rng.uniform(-0.1, 0.1, 3)
+        distance = 0.0
+        motors_seen = np.zeros((steps, 3))
+        traces: dict[str, list[float]] = {name: [] for name in (*LEG_SENSORS, *LEG_MOTORS, "x")}
+        for step in range(warmup + steps):
+            contact = 0.5 if angles[1] < ground else 0.0
+            sensors = np.append(np.clip(angles + rng.normal(0.0, noise, 3), -1, 1), contact)
+            motors = np.clip(
+                np.asarray(controller.step(sensors)) + rng.normal(0.0, noise, 3), -1, 1
+            )
+            change = self.LAG * (motors - angles)
+            angles = np.clip(angles + change, -1, 1)
+            if step >= warmup:
+                if contact:
+                    distance += self.STRIDE * change[0]
+                motors_seen[step - warmup] = motors
+                if record:
+                    for name, value in zip(
+                        (*LEG_SENSORS, *LEG_MOTORS, "x"), (*sensors, *motors, distance), strict=True
+                    ):
+                        traces[name].append(float(value))
+        oscillation = float(np.abs(np.diff(motors_seen, axis=0)).mean()) if steps > 1 else 0.0
+        amplitude = float(motors_seen.std(axis=0).mean())
+        return TrialOutcome(
+            terms={
+                "forward_distance": distance,
+                "oscillation": oscillation,
+                "amplitude": amplitude,
+            },
+            traces=traces if record else None,
+        )
+
+
+# ---- pybullet worlds -----------------------------------------------------------------
+class SimTask:
+    """A pybullet world of :mod:`sim`, built once, driven by :func:`sim.executor.run_trial`."""
+
+    def __init__(self, world: str) -> None:
+        import sim
+        from sim import executor
+
+        self._executor = executor
+        self._world = sim.make_world(world)
+        self._scenarios: dict[str, Any] = {}
+        self.terms = tuple(sim_terms())
+        self.default_weights = {"forward_distance": 1.0}
+
+    def run_trial(
+        self,
+        net: Net,
+        scenario: str,
+        *,
+        steps: int,
+        warmup: int,
+        noise: float,
+        seed: int,
+        record: bool = False,
+    ) -> TrialOutcome:
+        if scenario not in self._scenarios:
+            from scenarios import load_scenario
+
+            self._scenarios[scenario] = load_scenario(scenario)
+        result = self._executor.run_trial(
+            net,
+            self._world,
+            self._scenarios[scenario],
+            steps,
+            seed,
+            warmup=warmup,
+            noise=noise,
+            record=record,
+        )
+        terms = {k: float(v) for k, v in result.fitness_terms.items()}
+        traces = _traces_of(result) if record else None
+        return TrialOutcome(terms=terms, traces=traces)
+
+
+def _traces_of(result: Any) -> dict[str, list[float]] | None:
+    """Per-step traces from an executor result, whatever name it keeps them under."""
+    trace = getattr(result, "trace", None) or getattr(result, "traces", None)
+    if trace is None:
+        return None
+    if isinstance(trace, Mapping):
+        return {str(k): [float(x) for x in np.asarray(v).ravel()] for k, v in trace.items()}
+    return None
+
+
+def sim_terms() -> tuple[str, ...]:
+    """Fitness term names the pybullet executor reports."""
+    from sim import executor
+
+    names = getattr(executor, "FITNESS_TERMS", None)
+    if names is None:
+        raise RuntimeError("sim.executor does not declare FITNESS_TERMS")
+    return tuple(names)
+
+
+# ---- lookup and validation (main process, no world is built) ----------------------------
+def check_world(world: str) -> None:
+    """InputError unless ``world`` names a known world."""
+    if world == NO_PHYSICS:
+        return
+    interface_for(world)  # raises for unknown kinds
+    kind, _, leg = world.partition(":")
+    if kind == "rail" and leg not in ("fore", "middle", "hind"):
+        raise InputError(
+            f"unknown world {world!r}; expected 'rail:fore', 'rail:middle', "
+            f"'rail:hind', 'hexapod' or 'none'{suggest(world, RAIL_WORLDS)}"
+        )
+    if kind == "hexapod" and leg:
+        raise InputError(f"unknown world {world!r}; the hexapod world has no variants")
+
+
+RAIL_WORLDS = ("rail:fore", "rail:middle", "rail:hind", "hexapod", NO_PHYSICS)
+
+
+def task_terms(world: str) -> tuple[tuple[str, ...], Mapping[str, float]]:
+    """(term names, default weights) of a world's task, without building the world."""
+    if world == NO_PHYSICS:
+        return KinematicLegTask.terms, KinematicLegTask.default_weights
+    return sim_terms(), {"forward_distance": 1.0}
+
+
+def scenario_names(world: str) -> tuple[str, ...]:
+    """The scenarios a world offers."""
+    if world == NO_PHYSICS:
+        return tuple(KINEMATIC_GROUND)
+    import scenarios
+
+    lister = getattr(scenarios, "scenario_names", None) or scenarios.list_scenarios
+    return tuple(lister())
+
+
+def interface_of(world: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """(sensor labels, motor labels) a net for this world must have."""
+    return interface_for("rail" if world == NO_PHYSICS else world)
+
+
+_local = threading.local()
+
+
+def task_for(world: str) -> Task:
+    """The task of a world, built once per worker process and thread, then reused."""
+    cache = getattr(_local, "tasks", None)
+    if cache is None:
+        cache = _local.tasks = {}
+    if world not in cache:
+        cache[world] = KinematicLegTask() if world == NO_PHYSICS else SimTask(world)
+    return cache[world]
