@@ -84,7 +84,8 @@ def parse_scenario(data: Any, file: Path | str = "<scenario>") -> Scenario:
     for key in data:
         if key not in _TOP_KEYS:
             raise InputError(
-                f"unknown key{suggest(str(key), _TOP_KEYS)}; expected one of {', '.join(_TOP_KEYS)}",
+                f"unknown key{suggest(str(key), _TOP_KEYS)}; "
+                f"expected one of {', '.join(_TOP_KEYS)}",
                 file=file,
                 line=line_of(data, key),
                 key=str(key),

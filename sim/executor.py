@@ -1,0 +1,315 @@
+"""The executor (the thesis' "Hinton"): runs a net in a world and measures the trial.
+
+One net step is: sense -> net.step -> act -> ``physics_steps_per_net_step`` physics steps
+(100 Hz physics, a net update at 10 Hz by default). Fitness terms count only after a
+warm-up; a physics blow-up (NaN, runaway velocities, parts below the ground) ends the
+trial as failed instead of raising. All randomness (terrain draws, sensor and motor noise)
+comes from the ``seed`` given, so a trial's result depends on nothing else.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import pybullet as p
+
+from nets import CompiledNet, Net, compile_net
+from nets.errors import InputError
+from scenarios import ResolvedScenario, Scenario, load_scenario
+from sim.trace import Trace
+from sim.world import World, shared_world
+
+MAX_JOINT_VELOCITY = 50.0
+"""rad/s; beyond this (servos manage 1.2) the physics has blown up."""
+BELOW_GROUND = 0.05
+"""A foot or the body this far (ul) below the lowest terrain level has fallen through."""
+STUCK_DISTANCE = 0.005
+"""A trial moving less than this (ul) forward or backward counts as stuck."""
+FALLEN_HEIGHT = 0.5
+"""The hexapod has fallen when its body sinks below this fraction of its start height."""
+WORST_FITNESS = -1.0e6
+"""What :meth:`TrialResult.fitness` gives a failed trial."""
+
+Seed = int | np.random.SeedSequence | np.random.Generator | None
+
+
+@dataclass(kw_only=True)
+class TrialResult:
+    """Fitness terms and, if recorded, traces of one trial."""
+
+    world: str
+    scenario: ResolvedScenario
+    steps: int
+    warmup: int
+    net_dt: float
+    """Seconds per net step."""
+    forward_distance: float = 0.0
+    """Body x at the end minus body x after the warm-up (ul)."""
+    mean_speed: float = 0.0
+    """forward_distance over the counted time (ul/s)."""
+    energy: float = 0.0
+    """Sum over joints and counted net steps of |torque x joint velocity| x net_dt."""
+    oscillation: float = 0.0
+    """Mean over joints of the standard deviation of the mapped joint angle (0..1)."""
+    jerk: float = 0.0
+    """Mean absolute second difference of the net's motor outputs per step."""
+    smooth_oscillation: float = 0.0
+    """oscillation / (1 + 10 jerk): high for large, smooth joint movements (thesis 2.1.4)."""
+    body_height: float = 0.0
+    """Mean body height over the counted steps."""
+    fallen: bool = False
+    stuck: bool = False
+    failed: bool = False
+    """The physics blew up; the trial stopped early and scores WORST_FITNESS."""
+    failure: str = ""
+    steps_run: int = 0
+    foot_contact_fraction: dict[str, float] = field(default_factory=dict)
+    """Per leg label: the fraction of counted steps with the foot touching terrain."""
+    trace: Trace | None = None
+
+    @property
+    def fitness_terms(self) -> dict[str, float]:
+        """Every scalar term, for the evolution's weighted fitness."""
+        return {
+            "forward_distance": self.forward_distance,
+            "mean_speed": self.mean_speed,
+            "energy": self.energy,
+            "oscillation": self.oscillation,
+            "jerk": self.jerk,
+            "smooth_oscillation": self.smooth_oscillation,
+            "body_height": self.body_height,
+            "fallen": float(self.fallen),
+            "stuck": float(self.stuck),
+            "failed": float(self.failed),
+        }
+
+    def fitness(self, weights: Mapping[str, float]) -> float:
+        """Weighted sum of fitness terms, or WORST_FITNESS for a failed trial."""
+        if self.failed:
+            return WORST_FITNESS
+        terms = self.fitness_terms
+        unknown = [key for key in weights if key not in terms]
+        if unknown:
+            raise InputError(
+                f"unknown fitness term {unknown[0]!r}; expected one of {', '.join(terms)}",
+                key="fitness",
+            )
+        return float(sum(weight * terms[key] for key, weight in weights.items()))
+
+    def as_dict(self) -> dict:
+        """JSON-ready summary (no traces)."""
+        return {
+            "world": self.world,
+            "scenario": self.scenario.as_dict(),
+            "steps": self.steps,
+            "warmup": self.warmup,
+            "steps_run": self.steps_run,
+            "forward_distance": self.forward_distance,
+            "mean_speed": self.mean_speed,
+            "failed": self.failed,
+            "failure": self.failure,
+            "fitness_terms": self.fitness_terms,
+            "foot_contact_fraction": dict(self.foot_contact_fraction),
+        }
+
+
+def trial_rng(seed: Seed) -> np.random.Generator:
+    """The trial's Generator from an int, a SeedSequence or a Generator (used as is)."""
+    return np.random.default_rng(seed)
+
+
+def child_seed(seed: int | np.random.SeedSequence, index: int) -> np.random.SeedSequence:
+    """The index-th child of a seed, the same however often it is asked for."""
+    sequence = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
+    return np.random.SeedSequence(sequence.entropy, spawn_key=(*sequence.spawn_key, index))
+
+
+def check_interface(net: Net, world: World) -> None:
+    """A net for a world needs as many inputs as sensors and outputs as motors."""
+    n_in, n_out = len(net.inputs), len(net.outputs)
+    if n_in != world.n_sensors or n_out != world.n_motors:
+        raise InputError(
+            f"net {net.name or '(unnamed)'!r} has {n_in} inputs and {n_out} outputs, but "
+            f"world {world.name} has {world.n_sensors} sensors and {world.n_motors} motors"
+        )
+
+
+def run_trial(
+    net: Net | CompiledNet,
+    world: World | str,
+    scenario: Scenario | ResolvedScenario | str | None = None,
+    steps: int = 1000,
+    seed: Seed = 0,
+    *,
+    warmup: int = 20,
+    physics_steps_per_net_step: int = 10,
+    noise: float | None = 0.02,
+    record: bool = False,
+    on_step=None,
+) -> TrialResult:
+    """Run one trial and return its fitness terms (and traces if ``record``).
+
+    ``world`` may be a name ('rail:hind', 'hexapod'): the process-wide world is reused.
+    ``noise`` None keeps the world's default. ``on_step(world, t)`` is called after each
+    net step (rendering frames); leave it None in evolution.
+    """
+    if steps <= 0 or warmup < 0 or warmup >= steps:
+        raise InputError(f"need steps > warmup >= 0, got steps {steps}, warmup {warmup}")
+    if isinstance(world, str):
+        world = shared_world(world)
+    compiled = net if isinstance(net, CompiledNet) else compile_net(net)
+    check_interface(compiled.net, world)
+    if isinstance(scenario, str):
+        scenario = load_scenario(scenario)
+    rng = trial_rng(seed)
+    world.reset(scenario, rng, noise=noise)
+    compiled.reset()
+    assert world.scenario is not None and world.terrain is not None
+    result = TrialResult(
+        world=world.name,
+        scenario=world.scenario,
+        steps=steps,
+        warmup=warmup,
+        net_dt=world.options.time_step * physics_steps_per_net_step,
+    )
+    trace = Trace.allocate(world, compiled, steps) if record else None
+    try:
+        _loop(compiled, world, result, trace, physics_steps_per_net_step, on_step)
+    except p.error as err:  # a broken simulation is a failed trial, never a crash
+        result.failed, result.failure = True, f"pybullet error: {err}"
+    if trace is not None:
+        trace.time[:] = (np.arange(steps) + 1) * result.net_dt
+        result.trace = trace.trimmed(result.steps_run)
+    return result
+
+
+def _loop(
+    compiled: CompiledNet,
+    world: World,
+    result: TrialResult,
+    trace: Trace | None,
+    physics_steps: int,
+    on_step,
+) -> None:
+    steps, warmup = result.steps, result.warmup
+    n_joints = world.n_motors
+    lowest = world.terrain.lowest - BELOW_GROUND  # type: ignore[union-attr]
+    body, velocities, torques = world.body_position, world.joint_velocities, world.joint_torques
+    angles, contacts, feet_z = world.joint_angles, world.foot_contacts, world.feet_z
+    power = np.zeros(n_joints)
+    angle_sum = np.zeros(n_joints)
+    angle_sq = np.zeros(n_joints)
+    contact_steps = np.zeros(len(world.legs))
+    jerk_sum = 0.0
+    previous = np.zeros(n_joints)
+    before = np.zeros(n_joints)
+    height_sum = 0.0
+    start_x = body[0]
+    step_net, sense, act, advance = compiled.step, world.sense, world.act, world.step
+    t = 0
+    for t in range(steps):
+        motors = step_net(sense())
+        act(motors)
+        advance(physics_steps)
+        if not (
+            np.abs(velocities).max() < MAX_JOINT_VELOCITY
+            and body[2] > lowest
+            and feet_z.min() > lowest
+        ):
+            result.failed = True
+            result.failure = _failure(world, lowest)
+            break
+        if trace is not None:
+            trace.record(t, world, compiled, motors)
+        if on_step is not None:
+            on_step(world, t)
+        if t < warmup:
+            start_x = body[0]
+            before, previous = previous, motors
+            continue
+        np.multiply(torques, velocities, out=power)
+        result.energy += float(np.abs(power).sum())
+        angle_sum += angles
+        angle_sq += angles * angles
+        contact_steps += contacts
+        height_sum += body[2]
+        jerk_sum += float(np.abs(motors - 2.0 * previous + before).sum())
+        before, previous = previous, motors
+    result.steps_run = t + 1
+    counted = max(1, result.steps_run - warmup)
+    _finish(
+        world, result, start_x, counted, angle_sum, angle_sq, contact_steps, jerk_sum, height_sum
+    )
+
+
+def _failure(world: World, lowest: float) -> str:
+    if not np.all(np.isfinite(world.joint_velocities)) or not np.all(
+        np.isfinite(world.body_position)
+    ):
+        return "physics produced NaN"
+    if np.abs(world.joint_velocities).max() >= MAX_JOINT_VELOCITY:
+        return f"joint velocity beyond {MAX_JOINT_VELOCITY:g} rad/s"
+    return "robot fell through the ground"
+
+
+def _finish(
+    world: World,
+    result: TrialResult,
+    start_x: float,
+    counted: int,
+    angle_sum: np.ndarray,
+    angle_sq: np.ndarray,
+    contact_steps: np.ndarray,
+    jerk_sum: float,
+    height_sum: float,
+) -> None:
+    result.energy *= result.net_dt
+    result.forward_distance = float(world.body_position[0] - start_x)
+    result.mean_speed = result.forward_distance / (counted * result.net_dt)
+    span = world.joint_high - world.joint_low
+    mean = angle_sum / counted
+    variance = np.maximum(angle_sq / counted - mean * mean, 0.0)
+    # std of the angle mapped to [-1, 1] is 2 std / span; halved so full swings give ~1
+    result.oscillation = float(np.mean(np.sqrt(variance) * 2.0 / span))
+    result.jerk = jerk_sum / (counted * world.n_motors)
+    result.smooth_oscillation = result.oscillation / (1.0 + 10.0 * result.jerk)
+    result.body_height = height_sum / counted
+    result.stuck = abs(result.forward_distance) < STUCK_DISTANCE
+    if world.kind == "hexapod":
+        start = getattr(world, "start_height", 0.0)
+        upright = _upright(world.body_orientation)
+        result.fallen = bool(world.body_position[2] < FALLEN_HEIGHT * start or upright < 0.5)
+    labels = [spec.label for spec in world.legs]
+    result.foot_contact_fraction = {
+        label: float(steps / counted) for label, steps in zip(labels, contact_steps, strict=True)
+    }
+    if result.failed:
+        result.stuck = True
+
+
+def _upright(quaternion: np.ndarray) -> float:
+    """z component of the body's up axis: 1 upright, 0 on its side, -1 upside down."""
+    x, y, _z, _w = quaternion
+    return float(1.0 - 2.0 * (x * x + y * y))
+
+
+def run_trials(
+    net: Net,
+    world: World | str,
+    scenarios: Sequence[Scenario | ResolvedScenario | str | None],
+    steps: int = 1000,
+    seed: int | np.random.SeedSequence = 0,
+    **options,
+) -> list[TrialResult]:
+    """One trial per scenario, consecutively, each on a freshly reset world.
+
+    Trial i gets the i-th child of ``seed`` (see :func:`child_seed`), so adding a
+    scenario at the end does not change the earlier trials.
+    """
+    compiled = compile_net(net)
+    return [
+        run_trial(compiled, world, scenario, steps, child_seed(seed, i), **options)
+        for i, scenario in enumerate(scenarios)
+    ]
