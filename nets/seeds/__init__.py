@@ -15,7 +15,7 @@ from typing import Any
 
 from nets.errors import InputError
 from nets.model import Net
-from nets.seeds import basic, coupling, hysteresis, stick_insect
+from nets.seeds import amos, basic, coupling, hysteresis, stick_insect
 from nets.yamlio import suggest
 
 SEED_DIR = Path(__file__).parent
@@ -63,6 +63,11 @@ SEEDS: dict[str, SeedSpec] = {
             "hysteresis-pair",
             hysteresis.hysteresis_pair,
             "Grinke et al. 2015 two-neuron hysteresis: self-excitation b, mutual inhibition c",
+        ),
+        SeedSpec(
+            "amos-mnn",
+            amos.amos_mnn,
+            "AMOS II modular neural network: CPG, PSN, VRNs, delay lines; mi sets the gait",
         ),
         SeedSpec(
             "coupling-none",

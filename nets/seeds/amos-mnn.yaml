@@ -1,0 +1,181 @@
+ens3-net: 1
+name: amos-mnn
+description: AMOS II modular neural network, mi=0.1 (CPG, PCPG, PSN, VRNs, delays)
+meta:
+  seed: amos-mnn
+  params:
+    mi: 0.1
+    i1: 0.0
+    i2: 1.0
+    i3: -1.0
+    i4: -1.0
+  pcpg_phase_lengths:
+    up: 8.044444444444444
+    down: 36.63636363636363
+neurons:
+- {id: 1, role: output, label: TR1, transfer: clip, protected: true}
+- {id: 2, role: output, label: TR2, transfer: clip, protected: true}
+- {id: 3, role: output, label: TR3, transfer: clip, protected: true}
+- {id: 4, role: output, label: TL1, transfer: clip, protected: true}
+- {id: 5, role: output, label: TL2, transfer: clip, protected: true}
+- {id: 6, role: output, label: TL3, transfer: clip, protected: true}
+- {id: 7, role: output, label: CR1, transfer: clip, protected: true}
+- {id: 8, role: output, label: CR2, transfer: clip, protected: true}
+- {id: 9, role: output, label: CR3, transfer: clip, protected: true}
+- {id: 10, role: output, label: CL1, transfer: clip, protected: true}
+- {id: 11, role: output, label: CL2, transfer: clip, protected: true}
+- {id: 12, role: output, label: CL3, transfer: clip, protected: true}
+- {id: 13, role: output, label: FR1, transfer: clip, protected: true}
+- {id: 14, role: output, label: FR2, transfer: clip, protected: true}
+- {id: 15, role: output, label: FR3, transfer: clip, protected: true}
+- {id: 16, role: output, label: FL1, transfer: clip, protected: true}
+- {id: 17, role: output, label: FL2, transfer: clip, protected: true}
+- {id: 18, role: output, label: FL3, transfer: clip, protected: true}
+- {id: 19, role: output, label: BJ, bias: -0.05, transfer: clip, protected: true}
+- {id: 20, role: hidden, label: I1, transfer: linear, protected: true}
+- {id: 21, role: hidden, label: I2, bias: 1.0, transfer: linear, protected: true}
+- {id: 22, role: hidden, label: I3, bias: -1.0, transfer: linear, protected: true}
+- {id: 23, role: hidden, label: I4, bias: -1.0, transfer: linear, protected: true}
+- {id: 24, role: hidden, label: C1, bias: 0.01, protected: true}
+- {id: 25, role: hidden, label: C2, bias: 0.01, protected: true}
+- {id: 26, role: hidden, label: S1, bias: -0.85, transfer: step, protected: true}
+- {id: 27, role: hidden, label: P1, bias: -0.05459057071960298, transfer: clip, protected: true}
+- {id: 28, role: hidden, label: S2, bias: -0.85, transfer: step, protected: true}
+- {id: 29, role: hidden, label: P2, bias: -0.05459057071960298, transfer: clip, protected: true}
+- {id: 30, role: hidden, label: psn0, bias: 1.0, protected: true}
+- {id: 31, role: hidden, label: psn1, protected: true}
+- {id: 32, role: hidden, label: psn2, protected: true}
+- {id: 33, role: hidden, label: psn3, protected: true}
+- {id: 34, role: hidden, label: psn4, protected: true}
+- {id: 35, role: hidden, label: psn5, protected: true}
+- {id: 36, role: hidden, label: psn6, bias: 0.5, protected: true}
+- {id: 37, role: hidden, label: psn7, bias: 0.5, protected: true}
+- {id: 38, role: hidden, label: psn8, bias: 0.5, protected: true}
+- {id: 39, role: hidden, label: psn9, bias: 0.5, protected: true}
+- {id: 40, role: hidden, label: psn10, bias: -1.35, protected: true}
+- {id: 41, role: hidden, label: psn11, bias: -1.35, protected: true}
+- {id: 42, role: hidden, label: vrnL0, protected: true}
+- {id: 43, role: hidden, label: vrnL1, protected: true}
+- {id: 44, role: hidden, label: vrnL2, bias: -2.48285, protected: true}
+- {id: 45, role: hidden, label: vrnL3, bias: -2.48285, protected: true}
+- {id: 46, role: hidden, label: vrnL4, bias: -2.48285, protected: true}
+- {id: 47, role: hidden, label: vrnL5, bias: -2.48285, protected: true}
+- {id: 48, role: hidden, label: vrnL6, protected: true}
+- {id: 49, role: hidden, label: vrnR0, protected: true}
+- {id: 50, role: hidden, label: vrnR1, protected: true}
+- {id: 51, role: hidden, label: vrnR2, bias: -2.48285, protected: true}
+- {id: 52, role: hidden, label: vrnR3, bias: -2.48285, protected: true}
+- {id: 53, role: hidden, label: vrnR4, bias: -2.48285, protected: true}
+- {id: 54, role: hidden, label: vrnR5, bias: -2.48285, protected: true}
+- {id: 55, role: hidden, label: vrnR6, protected: true}
+- {id: 56, role: hidden, label: TR, protected: true}
+- {id: 57, role: hidden, label: TL, protected: true}
+- {id: 58, role: hidden, label: C, bias: -0.5, protected: true}
+- {id: 59, role: hidden, label: Fm, bias: -0.5, protected: true}
+- {id: 60, role: hidden, label: F, bias: -0.5, protected: true}
+- {id: 61, role: hidden, label: fallCR1, transfer: step, protected: true}
+- {id: 62, role: hidden, label: fallCR2, transfer: step, protected: true}
+- {id: 63, role: hidden, label: fallCR3, transfer: step, protected: true}
+- {id: 64, role: hidden, label: fallCL1, transfer: step, protected: true}
+- {id: 65, role: hidden, label: fallCL2, transfer: step, protected: true}
+- {id: 66, role: hidden, label: fallCL3, transfer: step, protected: true}
+synapses:
+- {from: 56, to: 1, weight: 1.0, delay: 33, protected: true}
+- {from: 56, to: 2, weight: 1.0, delay: 17, protected: true}
+- {from: 56, to: 3, weight: 1.0, delay: 1, protected: true}
+- {from: 57, to: 4, weight: 1.0, delay: 81, protected: true}
+- {from: 57, to: 5, weight: 1.0, delay: 65, protected: true}
+- {from: 57, to: 6, weight: 1.0, delay: 49, protected: true}
+- {from: 58, to: 7, weight: 1.0, delay: 35, protected: true}
+- {from: 61, to: 7, weight: -3.0, protected: true}
+- {from: 58, to: 8, weight: 1.0, delay: 18, protected: true}
+- {from: 62, to: 8, weight: -3.0, protected: true}
+- {from: 58, to: 9, weight: 1.0, delay: 1, protected: true}
+- {from: 63, to: 9, weight: -3.0, protected: true}
+- {from: 58, to: 10, weight: 1.0, delay: 83, protected: true}
+- {from: 64, to: 10, weight: -3.0, protected: true}
+- {from: 58, to: 11, weight: 1.0, delay: 66, protected: true}
+- {from: 65, to: 11, weight: -3.0, protected: true}
+- {from: 58, to: 12, weight: 1.0, delay: 49, protected: true}
+- {from: 66, to: 12, weight: -3.0, protected: true}
+- {from: 60, to: 13, weight: -1.5, delay: 33, protected: true}
+- {from: 59, to: 14, weight: -1.2, delay: 16, protected: true}
+- {from: 60, to: 15, weight: 1.5, delay: 1, protected: true}
+- {from: 60, to: 16, weight: -1.5, delay: 81, protected: true}
+- {from: 59, to: 17, weight: -1.2, delay: 64, protected: true}
+- {from: 60, to: 18, weight: 1.5, delay: 49, protected: true}
+- {from: 20, to: 24, weight: -5.0, protected: true}
+- {from: 24, to: 24, weight: 1.4, protected: true}
+- {from: 25, to: 24, weight: 0.28, protected: true}
+- {from: 20, to: 25, weight: -5.0, protected: true}
+- {from: 24, to: 25, weight: -0.28, protected: true}
+- {from: 25, to: 25, weight: 1.4, protected: true}
+- {from: 24, to: 26, weight: 1.0, protected: true}
+- {from: 26, to: 27, weight: 0.3032093552499897, protected: true}
+- {from: 27, to: 27, weight: 1.0, protected: true}
+- {from: 25, to: 28, weight: 1.0, protected: true}
+- {from: 28, to: 29, weight: 0.3032093552499897, protected: true}
+- {from: 29, to: 29, weight: 1.0, protected: true}
+- {from: 21, to: 30, weight: -1.0, protected: true}
+- {from: 21, to: 31, weight: 1.0, protected: true}
+- {from: 27, to: 32, weight: 0.5, protected: true}
+- {from: 30, to: 32, weight: -5.0, protected: true}
+- {from: 29, to: 33, weight: 0.5, protected: true}
+- {from: 31, to: 33, weight: -5.0, protected: true}
+- {from: 29, to: 34, weight: 0.5, protected: true}
+- {from: 30, to: 34, weight: -5.0, protected: true}
+- {from: 27, to: 35, weight: 0.5, protected: true}
+- {from: 31, to: 35, weight: -5.0, protected: true}
+- {from: 32, to: 36, weight: 0.5, protected: true}
+- {from: 33, to: 37, weight: 0.5, protected: true}
+- {from: 34, to: 38, weight: 0.5, protected: true}
+- {from: 35, to: 39, weight: 0.5, protected: true}
+- {from: 36, to: 40, weight: 3.0, protected: true}
+- {from: 37, to: 40, weight: 3.0, protected: true}
+- {from: 38, to: 41, weight: 3.0, protected: true}
+- {from: 39, to: 41, weight: 3.0, protected: true}
+- {from: 41, to: 42, weight: 1.75, protected: true}
+- {from: 22, to: 43, weight: 5.0, protected: true}
+- {from: 42, to: 44, weight: 1.7246, protected: true}
+- {from: 43, to: 44, weight: 1.7246, protected: true}
+- {from: 42, to: 45, weight: -1.7246, protected: true}
+- {from: 43, to: 45, weight: -1.7246, protected: true}
+- {from: 42, to: 46, weight: 1.7246, protected: true}
+- {from: 43, to: 46, weight: -1.7246, protected: true}
+- {from: 42, to: 47, weight: -1.7246, protected: true}
+- {from: 43, to: 47, weight: 1.7246, protected: true}
+- {from: 44, to: 48, weight: 0.5, protected: true}
+- {from: 45, to: 48, weight: 0.5, protected: true}
+- {from: 46, to: 48, weight: -0.5, protected: true}
+- {from: 47, to: 48, weight: -0.5, protected: true}
+- {from: 41, to: 49, weight: 1.75, protected: true}
+- {from: 23, to: 50, weight: 5.0, protected: true}
+- {from: 49, to: 51, weight: 1.7246, protected: true}
+- {from: 50, to: 51, weight: 1.7246, protected: true}
+- {from: 49, to: 52, weight: -1.7246, protected: true}
+- {from: 50, to: 52, weight: -1.7246, protected: true}
+- {from: 49, to: 53, weight: 1.7246, protected: true}
+- {from: 50, to: 53, weight: -1.7246, protected: true}
+- {from: 49, to: 54, weight: -1.7246, protected: true}
+- {from: 50, to: 54, weight: 1.7246, protected: true}
+- {from: 51, to: 55, weight: 0.5, protected: true}
+- {from: 52, to: 55, weight: 0.5, protected: true}
+- {from: 53, to: 55, weight: -0.5, protected: true}
+- {from: 54, to: 55, weight: -0.5, protected: true}
+- {from: 55, to: 56, weight: -2.5, protected: true}
+- {from: 48, to: 57, weight: -2.5, protected: true}
+- {from: 41, to: 58, weight: 5.0, protected: true}
+- {from: 40, to: 59, weight: 5.0, protected: true}
+- {from: 41, to: 60, weight: -5.0, protected: true}
+- {from: 58, to: 61, weight: -1.0, delay: 34, protected: true}
+- {from: 58, to: 61, weight: 1.0, delay: 35, protected: true}
+- {from: 58, to: 62, weight: -1.0, delay: 17, protected: true}
+- {from: 58, to: 62, weight: 1.0, delay: 18, protected: true}
+- {from: 58, to: 63, weight: -1.0, protected: true}
+- {from: 58, to: 63, weight: 1.0, delay: 1, protected: true}
+- {from: 58, to: 64, weight: -1.0, delay: 82, protected: true}
+- {from: 58, to: 64, weight: 1.0, delay: 83, protected: true}
+- {from: 58, to: 65, weight: -1.0, delay: 65, protected: true}
+- {from: 58, to: 65, weight: 1.0, delay: 66, protected: true}
+- {from: 58, to: 66, weight: -1.0, delay: 48, protected: true}
+- {from: 58, to: 66, weight: 1.0, delay: 49, protected: true}
