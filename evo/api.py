@@ -53,7 +53,7 @@ def resume(
             raise InputError(f"expected an integer >= 1, got {generations}", key="--generations")
         state.base_config = replace(state.base_config, generations=generations)
         state.config = replace(state.config, generations=generations)
-        state.finished = False
+    state.finished = False  # the loop re-checks the limit (control.yaml may have raised it)
     with Evaluator(jobs, backend, scheduler) as evaluator:
         evolution = Evolution(store, state, evaluator, progress=progress)
         evolution.event(

@@ -22,9 +22,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from nets import Net, compile_net
-from nets.errors import InputError
 from nets.interface import LEG_MOTORS, LEG_SENSORS, interface_for
-from nets.yamlio import suggest
 
 NO_PHYSICS = "none"
 
@@ -138,11 +136,11 @@ class SimTask:
     """A pybullet world of :mod:`sim`, built once, driven by :func:`sim.executor.run_trial`."""
 
     def __init__(self, world: str) -> None:
-        import sim
         from sim import executor
+        from sim.world import make_world
 
         self._executor = executor
-        self._world = sim.make_world(world)
+        self._world = make_world(world)
         self._scenarios: dict[str, Any] = {}
         self.terms = tuple(sim_terms())
         self.default_weights = {"forward_distance": 1.0}
@@ -199,21 +197,12 @@ def sim_terms() -> tuple[str, ...]:
 
 # ---- lookup and validation (main process, no world is built) ----------------------------
 def check_world(world: str) -> None:
-    """InputError unless ``world`` names a known world."""
+    """InputError unless ``world`` names a known world ('none' or a :mod:`sim` world)."""
     if world == NO_PHYSICS:
         return
-    interface_for(world)  # raises for unknown kinds
-    kind, _, leg = world.partition(":")
-    if kind == "rail" and leg not in ("fore", "middle", "hind"):
-        raise InputError(
-            f"unknown world {world!r}; expected 'rail:fore', 'rail:middle', "
-            f"'rail:hind', 'hexapod' or 'none'{suggest(world, RAIL_WORLDS)}"
-        )
-    if kind == "hexapod" and leg:
-        raise InputError(f"unknown world {world!r}; the hexapod world has no variants")
+    from sim.world import parse_world_name
 
-
-RAIL_WORLDS = ("rail:fore", "rail:middle", "rail:hind", "hexapod", NO_PHYSICS)
+    parse_world_name(world)
 
 
 def task_terms(world: str) -> tuple[tuple[str, ...], Mapping[str, float]]:
@@ -227,15 +216,14 @@ def scenario_names(world: str) -> tuple[str, ...]:
     """The scenarios a world offers."""
     if world == NO_PHYSICS:
         return tuple(KINEMATIC_GROUND)
-    import scenarios
+    from scenarios import list_scenarios
 
-    lister = getattr(scenarios, "scenario_names", None) or scenarios.list_scenarios
-    return tuple(lister())
+    return tuple(list_scenarios())
 
 
 def interface_of(world: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
     """(sensor labels, motor labels) a net for this world must have."""
-    return interface_for("rail" if world == NO_PHYSICS else world)
+    return interface_for("rail" if world == NO_PHYSICS else world.split(":", 1)[0])
 
 
 _local = threading.local()

@@ -1,0 +1,241 @@
+"""The generation loop on the physics-free world: runs, logs, determinism, resume, control."""
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from evo.api import evolve, resume, run_status
+from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, run_job
+from evo.store import RunStore
+from nets import loads_net, seed_net
+
+CONFIG = """\
+world: none
+scenarios: [flat, high-ground]
+steps: 60
+warmup: 5
+trials: 2
+seed: {seed}
+generations: {generations}
+population: {{size: 16}}
+variation:
+  insert_neuron: {{probability: 0.05, max_hidden: 3}}
+"""
+
+
+def config(tmp_path, generations=6, seed=3, extra=""):
+    path = tmp_path / f"cfg-{generations}-{seed}.yaml"
+    path.write_text(CONFIG.format(seed=seed, generations=generations) + extra)
+    return path
+
+
+def log_without_seconds(run_dir):
+    with open(Path(run_dir) / "log.csv", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    for row in rows:
+        row.pop("seconds")
+    return rows
+
+
+def test_run_writes_every_artefact(tmp_path):
+    out = tmp_path / "run"
+    state = evolve(config(tmp_path), out)
+    assert state.finished and state.generation == 5
+    for name in ("config.yaml", "control.yaml", "log.csv", "lineage.csv", "events.log",
+                 "best.yaml", "fitness.png", "checkpoint.pkl", "replay.json",
+                 "replay-trace.csv", "best/gen-00000.yaml", "best/gen-00005.yaml"):
+        assert (out / name).exists(), name
+    rows = log_without_seconds(out)
+    assert [int(r["generation"]) for r in rows] == list(range(6))
+    assert {"best_fitness", "mean_fitness", "median_fitness", "best_hidden", "best_synapses",
+            "evaluations", "population", "best_forward_distance"} <= set(rows[0])
+    best = loads_net((out / "best.yaml").read_text())
+    assert best.meta["generation"] == 5
+
+
+def test_evolution_improves_the_kinematic_walker(tmp_path):
+    state = evolve(config(tmp_path, generations=8), tmp_path / "run")
+    first, last = state.log_rows[0], state.log_rows[-1]
+    assert last["best_forward_distance"] > 2 * max(first["best_forward_distance"], 0.05)
+
+
+def test_parents_are_re_evaluated_every_generation(tmp_path):
+    state = evolve(config(tmp_path, generations=4), tmp_path / "run")
+    old = [ind for ind in state.population if ind.born < state.generation]
+    assert old, "some individual survived"
+    assert all(not np.isnan(ind.fitness) for ind in state.population)
+    lineage = (tmp_path / "run" / "lineage.csv").read_text().splitlines()
+    assert len(lineage) - 1 == max(ind.id for ind in state.population)
+
+
+def test_same_seed_same_run_and_other_seed_other_run(tmp_path):
+    a = evolve(config(tmp_path), tmp_path / "a")
+    b = evolve(config(tmp_path), tmp_path / "b")
+    c = evolve(config(tmp_path, seed=4), tmp_path / "c")
+    assert log_without_seconds(tmp_path / "a") == log_without_seconds(tmp_path / "b")
+    assert a.population[0].net == b.population[0].net
+    assert log_without_seconds(tmp_path / "a") != log_without_seconds(tmp_path / "c")
+    assert c.generation == 5
+
+
+def test_one_and_two_loky_workers_give_identical_results(tmp_path):
+    evolve(config(tmp_path, generations=3), tmp_path / "one", jobs=1)
+    evolve(config(tmp_path, generations=3), tmp_path / "two", jobs=2)
+    assert log_without_seconds(tmp_path / "one") == log_without_seconds(tmp_path / "two")
+    assert (tmp_path / "one" / "best.yaml").read_text() == (tmp_path / "two" / "best.yaml").read_text()
+
+
+def test_dask_backend_on_a_local_cluster_gives_identical_results(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    evolve(config(tmp_path, generations=3), tmp_path / "loky", jobs=2)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster:
+        evolve(config(tmp_path, generations=3), tmp_path / "dask", jobs=2, backend="dask",
+               scheduler=cluster.scheduler_address)
+    assert log_without_seconds(tmp_path / "loky") == log_without_seconds(tmp_path / "dask")
+
+
+def test_resume_continues_to_the_same_result(tmp_path):
+    evolve(config(tmp_path, generations=6), tmp_path / "full")
+    evolve(config(tmp_path, generations=6), tmp_path / "part", overrides={"generations": 3})
+    resume(tmp_path / "part", generations=6)
+    assert log_without_seconds(tmp_path / "full") == log_without_seconds(tmp_path / "part")
+    assert (tmp_path / "full" / "best.yaml").read_text() == (tmp_path / "part" / "best.yaml").read_text()
+    assert "resumed after generation 2" in (tmp_path / "part" / "events.log").read_text()
+
+
+def test_run_killed_with_sigkill_and_resumed_matches_uninterrupted_run(tmp_path):
+    generations = 40
+    path = config(tmp_path, generations=generations)
+    evolve(path, tmp_path / "full")
+    out = tmp_path / "killed"
+    command = [sys.executable, "-m", "evo.cli", "evolve", str(path), "--out", str(out),
+               "--no-progress"]
+    process = subprocess.Popen(command, stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        log = out / "log.csv"
+        if log.exists() and len(log.read_text().splitlines()) > 4:
+            break
+        time.sleep(0.01)
+    os.kill(process.pid, signal.SIGKILL)
+    process.wait()
+    rows_before = len(log_without_seconds(out))
+    assert rows_before < generations, "the run was killed before it finished"
+    result = subprocess.run([sys.executable, "-m", "evo.cli", "evolve", "--resume", str(out),
+                             "--no-progress"], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert log_without_seconds(tmp_path / "full") == log_without_seconds(out)
+    assert (tmp_path / "full" / "best.yaml").read_text() == (out / "best.yaml").read_text()
+
+
+def test_control_yaml_changes_apply_at_next_generation_and_are_logged(tmp_path):
+    out = tmp_path / "run"
+    evolve(config(tmp_path, generations=2), out)
+    control = (out / "control.yaml").read_text()
+    assert "size: 16" in control
+    (out / "control.yaml").write_text(control.replace("size: 16", "size: 40")
+                                      .replace("generations: 2", "generations: 4"))
+    state = resume(out)
+    assert state.generation == 3
+    events = (out / "events.log").read_text()
+    assert "generation 2: control.yaml: population.size: 16 -> 40" in events
+    assert state.config.population.size == 40
+    assert int(state.log_rows[-1]["population"]) > 25
+
+
+def test_broken_control_yaml_is_reported_and_ignored(tmp_path):
+    out = tmp_path / "run"
+    evolve(config(tmp_path, generations=2), out)
+    (out / "control.yaml").write_text("generations: 3\nworld: hexapod\n")
+    state = resume(out, generations=3)
+    assert "cannot be changed during a run" in (out / "events.log").read_text()
+    assert state.config.world == "none"
+
+
+def test_status_summarises_the_run(tmp_path):
+    evolve(config(tmp_path, generations=2), tmp_path / "run")
+    text = run_status(tmp_path / "run")
+    assert "finished; generations done 2 of 2" in text
+    assert "best ever" in text
+
+
+def test_out_directory_that_exists_is_refused_before_anything_is_written(tmp_path):
+    from nets.errors import InputError
+
+    out = tmp_path / "run"
+    out.mkdir()
+    (out / "keep.txt").write_text("mine")
+    with pytest.raises(InputError, match="already exists"):
+        evolve(config(tmp_path), out)
+    assert sorted(p.name for p in out.iterdir()) == ["keep.txt"]
+
+
+def test_a_trial_that_raises_marks_the_individual_failed_and_the_run_goes_on(tmp_path, monkeypatch):
+    from evo.tasks import KinematicLegTask
+
+    original = KinematicLegTask.run_trial
+
+    def fragile(self, net, scenario, **kwargs):
+        if len(net.synapses) % 3 == 0:
+            raise RuntimeError("simulated physics blow-up")
+        return original(self, net, scenario, **kwargs)
+
+    monkeypatch.setattr(KinematicLegTask, "run_trial", fragile)
+    state = evolve(config(tmp_path, generations=3), tmp_path / "run")
+    events = (tmp_path / "run" / "events.log").read_text()
+    assert "failed: flat trial 0: RuntimeError: simulated physics blow-up" in events
+    assert state.generation == 2
+    assert any(int(r["failed"]) > 0 for r in state.log_rows)
+
+
+def test_a_dying_worker_fails_only_its_own_job():
+    jobs = [TrialJob(individual=i, world="none", net=seed_net("empty"), scenario="flat",
+                     trial=0, steps=5, warmup=0, noise=0.0, seed=i) for i in range(6)]
+
+    class DyingPool:
+        def __call__(self, tasks):
+            for task in tasks:
+                function, args, _ = task
+                if args[0].individual == 4:
+                    raise OSError("worker died")
+                yield function(*args)
+
+    evaluator = Evaluator()
+    evaluator._parallel = DyingPool()
+    logged = []
+    evaluator.log = logged.append
+    reports = list(evaluator.run(jobs))
+    assert [r.individual for r in reports] == list(range(6))
+    assert [r.error is not None for r in reports] == [False] * 4 + [True, False]
+    assert "individual 4" in logged[0] and "worker died" in logged[0]
+
+
+def test_fitness_is_weighted_mean_minus_costs():
+    reports = [TrialReport(1, "flat", 0, {"a": 1.0, "b": 4.0}),
+               TrialReport(1, "flat", 1, {"a": 3.0, "b": 0.0})]
+    value, terms, error = fitness_of(reports, {"a": 2.0, "b": 0.5}, (2, 5), 0.1, 0.01)
+    assert error is None and terms == {"a": 2.0, "b": 2.0}
+    assert value == pytest.approx(2 * 2 + 0.5 * 2 - 0.2 - 0.05)
+
+
+def test_trial_result_does_not_depend_on_the_worker_history():
+    job = TrialJob(individual=1, world="none", net=seed_net("oscillator"), scenario="flat",
+                   trial=0, steps=50, warmup=0, noise=0.02, seed=11)
+    first = run_job(job)
+    run_job(TrialJob(**{**job.__dict__, "seed": 99}))
+    assert run_job(job) == first
+
+
+def test_store_refuses_a_directory_without_run_state(tmp_path):
+    from nets.errors import InputError
+
+    with pytest.raises(InputError, match="not a run directory"):
+        RunStore.open(tmp_path)
