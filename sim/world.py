@@ -66,6 +66,9 @@ class WorldOptions:
     """Height of the foot above flat ground, in its mid posture, with the body on the stop."""
     carriage_mass: float = 0.05
     """Mass of the rail carriage that moves with the body along x only."""
+    friction_anchor: bool = True
+    """Anchor foot friction: without it a foot pushing sideways under a saturated servo
+    creeps (a rail leg holding a stance posture slid 6 mm/s with 2.2 of 3.2 uf friction)."""
     gui: bool = False
     """Open the pybullet window (needs a display)."""
 
@@ -220,6 +223,8 @@ class World:
             p.changeDynamics(
                 robot.body_id, foot, lateralFriction=morph.foot.friction, physicsClientId=c
             )
+            if self.options.friction_anchor:
+                p.changeDynamics(robot.body_id, foot, frictionAnchor=1, physicsClientId=c)
 
     def sense(self) -> np.ndarray:
         """Sensor vector: angles mapped to [-1, 1] and foot readings, plus noise."""

@@ -1,0 +1,81 @@
+"""Physical sanity of the worlds: hand-written open-loop patterns and what they must do."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from nets.interface import HEXAPOD_LEGS
+from sim import make_world
+from sim.patterns import hold, leg_step, tripod
+
+PERIOD = 20  # net steps per step cycle (2 s)
+
+
+@pytest.fixture(scope="module")
+def rail():
+    world = make_world("rail:hind", noise=0.0)
+    yield world
+    world.close()
+
+
+@pytest.fixture(scope="module")
+def hexapod():
+    world = make_world("hexapod", noise=0.0)
+    yield world
+    world.close()
+
+
+def drive(world, pattern, steps: int, warmup: int = 20) -> tuple[float, list]:
+    """Run an open-loop pattern; return forward distance after warm-up and the states."""
+    world.reset()
+    states = []
+    start = 0.0
+    for t in range(steps):
+        world.act(pattern(t))
+        world.step(10)
+        states.append(
+            (world.body_position.copy(), world.foot_readings.copy(), world.foot_contacts.copy())
+        )
+        if t == warmup - 1:
+            start = world.body_position[0]
+    return float(world.body_position[0] - start), states
+
+
+def test_open_loop_stepping_moves_rail_body_forward(rail):
+    distance, _ = drive(rail, lambda t: leg_step(t / PERIOD), 200)
+    assert distance > 0.05
+
+
+def test_reversed_stepping_moves_rail_body_backward(rail):
+    distance, _ = drive(rail, lambda t: leg_step(t / PERIOD, reverse=True), 200)
+    assert distance < -0.05
+
+
+@pytest.mark.parametrize("ctr", [0.0, -0.5])
+def test_leg_holding_still_does_not_move_rail_body(rail, ctr):
+    distance, _ = drive(rail, lambda t: hold(1, ctr), 150)
+    assert abs(distance) < 0.01
+
+
+def test_foot_sensor_reads_contact_in_stance_and_none_in_swing(rail):
+    _, states = drive(rail, lambda t: leg_step(t / PERIOD), 80)
+    phases = [(t / PERIOD) % 1.0 for t in range(80)]
+    stance = [s[1][0] for t, s in enumerate(states) if t >= 20 and 0.15 < phases[t] < 0.45]
+    swing = [s[1][0] for t, s in enumerate(states) if t >= 20 and 0.65 < phases[t] < 0.85]
+    assert np.mean(stance) > 0.35 and min(stance) > 0.1 and max(stance) <= 0.5
+    assert max(swing) == 0.0
+
+
+def test_hexapod_standing_keeps_body_height(hexapod):
+    _, states = drive(hexapod, lambda t: hold(6), 100)
+    heights = np.array([s[0][2] for s in states])
+    assert abs(heights[-1] - hexapod.start_height) < 0.01
+    assert np.ptp(heights[30:]) < 0.002
+    assert all(states[-1][2])  # every foot on the ground
+
+
+def test_hexapod_open_loop_tripod_moves_forward(hexapod):
+    distance, states = drive(hexapod, lambda t: tripod(t / PERIOD, HEXAPOD_LEGS), 140)
+    assert distance > 0.03
+    assert states[-1][0][2] > 0.5 * hexapod.start_height  # still upright
