@@ -1,0 +1,63 @@
+"""Gait analysis on synthetic contact patterns whose answers are known."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from analysis.gait import analyse_gait, phase_difference, plot_footfall
+
+LEGS = ("R1", "R2", "R3", "L1", "L2", "L3")
+
+
+def pattern(
+    offsets: dict[str, float], period: int = 40, duty: float = 0.5, steps: int = 400
+) -> np.ndarray:
+    """Contacts of legs stepping with one period, each shifted by a phase offset."""
+    t = np.arange(steps)
+    columns = [((t / period - offsets[leg]) % 1.0) < duty for leg in LEGS]
+    return np.column_stack(columns)
+
+
+TRIPOD = {"L1": 0.0, "R2": 0.0, "L3": 0.0, "R1": 0.5, "L2": 0.5, "R3": 0.5}
+# wave: back to front on each side, each anterior leg 1/6 cycle after the one behind it
+WAVE = {"R3": 0.0, "R2": 1 / 6, "R1": 2 / 6, "L3": 0.5, "L2": 0.5 + 1 / 6, "L1": 0.5 + 2 / 6}
+
+
+def test_phase_difference_recovers_the_offset():
+    contacts = pattern({**TRIPOD, "R1": 0.25})
+    assert phase_difference(contacts[:, 0], contacts[:, 3]) == pytest.approx(0.25, abs=0.03)
+
+
+def test_tripod_pattern_scores_high_tripod_and_low_wave_index():
+    report = analyse_gait(pattern(TRIPOD), LEGS, dt=0.1)
+    assert report.tripod_index > 0.9 and report.wave_index < 0.5
+
+
+def test_wave_pattern_scores_high_wave_and_low_tripod_index():
+    report = analyse_gait(pattern(WAVE, duty=5 / 6), LEGS, dt=0.1)
+    assert report.wave_index > 0.9 and report.tripod_index < 0.5
+
+
+def test_step_frequency_and_duty_factor():
+    report = analyse_gait(pattern(TRIPOD, period=40, duty=0.7), LEGS, dt=0.1)
+    for leg in LEGS:
+        assert report.step_frequency[leg] == pytest.approx(1 / 4.0, rel=0.02)  # 40 steps x 0.1 s
+        assert report.duty_factor[leg] == pytest.approx(0.7, abs=0.02)
+
+
+def test_a_leg_that_never_lifts_has_no_steps():
+    contacts = pattern(TRIPOD)
+    contacts[:, 0] = True
+    report = analyse_gait(contacts, LEGS, dt=0.1)
+    assert report.step_frequency["R1"] == 0.0 and report.duty_factor["R1"] == 1.0
+    assert "R1-R2" not in report.phase
+
+
+def test_footfall_diagram_is_written(tmp_path):
+    path = plot_footfall(pattern(TRIPOD), LEGS, 0.1, tmp_path / "gait.png")
+    from matplotlib.image import imread
+
+    image = imread(path)
+    assert image.shape[1] == 800 and image.shape[0] > 200
+    assert image[..., :3].min() < 0.1  # there are black stance bars
