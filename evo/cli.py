@@ -12,7 +12,14 @@ import sys
 
 from nets.errors import InputError
 
-COMMAND_MODULES = ("nets.cli", "scenarios.cli", "sim.cli", "evo.commands", "analysis.cli")
+COMMAND_MODULES = (
+    "nets.cli",
+    "scenarios.cli",
+    "sim.cli",
+    "evo.commands",
+    "evo.evaluate_command",
+    "analysis.cli",
+)
 """Modules that register subcommands; a module not yet written is skipped."""
 
 

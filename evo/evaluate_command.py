@@ -1,0 +1,73 @@
+"""``ens3 evaluate``: the NetEvaluator on the command line (parsing and printing only)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from evo.evaluate import BACKENDS
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "evaluate",
+        help="evaluate nets across scenarios, repeats with fresh noise (no evolution)",
+    )
+    parser.add_argument("nets", nargs="+", metavar="NET", help="net files or seed:NAME")
+    parser.add_argument("--world", required=True, help="rail:fore|middle|hind, hexapod or none")
+    parser.add_argument(
+        "--scenarios",
+        nargs="+",
+        default=["all"],
+        metavar="NAME",
+        help="scenario names or 'all' (default)",
+    )
+    parser.add_argument("--repeats", type=int, default=20, help="trials per scenario (20)")
+    parser.add_argument("--steps", type=int, default=600, help="counted net steps per trial")
+    parser.add_argument("--warmup", type=int, default=20, help="net steps before counting")
+    parser.add_argument("--noise", type=float, default=0.02, help="sensor/motor noise (0.02)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of noise and terrain draws")
+    parser.add_argument("--jobs", type=int, default=1, help="parallel workers")
+    parser.add_argument("--backend", choices=BACKENDS, default="loky")
+    parser.add_argument("--scheduler", metavar="ADDRESS", help="dask scheduler address")
+    parser.add_argument("--out", metavar="CSV", help="write the table as CSV")
+    parser.add_argument("--no-progress", action="store_true")
+    parser.set_defaults(func=evaluate_command)
+
+
+def evaluate_command(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from evo.netevaluator import evaluate_nets, format_table, resolve_scenarios
+    from nets import resolve_net
+    from nets.errors import InputError
+
+    if args.jobs < 1:
+        raise InputError(f"--jobs must be >= 1, got {args.jobs}")
+    nets = {}
+    for ref in args.nets:
+        name = ref if ref not in nets else f"{ref}#{len(nets)}"
+        nets[name] = resolve_net(ref)
+    scenarios = resolve_scenarios(args.world, args.scenarios)
+    total = len(nets) * len(scenarios) * max(args.repeats, 0)
+    with tqdm(
+        total=total, desc="evaluate", unit="trial", file=sys.stderr, disable=args.no_progress
+    ) as bar:
+        evaluation = evaluate_nets(
+            nets,
+            args.world,
+            scenarios=scenarios,
+            repeats=args.repeats,
+            steps=args.steps,
+            warmup=args.warmup,
+            noise=args.noise,
+            seed=args.seed,
+            jobs=args.jobs,
+            backend=args.backend,
+            scheduler=args.scheduler,
+            progress=bar.update,
+        )
+    print(format_table(evaluation), end="")
+    if args.out:
+        print(f"wrote {evaluation.write_csv(args.out)}")
+    return 0
