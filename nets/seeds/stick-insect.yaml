@@ -4,11 +4,11 @@ description: swing/stance hysteresis driven by TC angle and foot contact (thesis
 meta:
   seed: stick-insect
   params:
-    state_self: 2.0
-    angle_to_state: 1.5
-    contact_to_state: -0.3
-    drive: 2.0
-    motor_gain: 1.5
+    state_self: 1.2
+    angle_to_state: 1.4
+    contact_to_state: -1.3
+    drive: 2.3
+    motor_gain: 1.4
 neurons:
 - {id: 1, role: input, label: TC-angle}
 - {id: 2, role: input, label: CTr-angle}
@@ -26,16 +26,16 @@ neurons:
 - {id: 14, role: hidden, label: CTr-drive}
 - {id: 15, role: hidden, label: FTi-drive}
 synapses:
-- {from: 13, to: 5, weight: 1.5}
-- {from: 14, to: 6, weight: 1.5}
-- {from: 15, to: 7, weight: 0.75}
+- {from: 13, to: 5, weight: 1.4}
+- {from: 14, to: 6, weight: 1.4}
+- {from: 15, to: 7, weight: 0.7}
 - {from: 1, to: 8, weight: 1.0}
 - {from: 2, to: 9, weight: 1.0}
 - {from: 3, to: 10, weight: 1.0}
 - {from: 4, to: 11, weight: 4.0}
-- {from: 8, to: 12, weight: 1.5}
-- {from: 11, to: 12, weight: -0.3}
-- {from: 12, to: 12, weight: 2.0}
-- {from: 12, to: 13, weight: -2.0}
-- {from: 12, to: 14, weight: 2.0}
-- {from: 12, to: 15, weight: 1.0}
+- {from: 8, to: 12, weight: 1.4}
+- {from: 11, to: 12, weight: -1.3}
+- {from: 12, to: 12, weight: 1.2}
+- {from: 12, to: 13, weight: -2.3}
+- {from: 12, to: 14, weight: 2.3}
+- {from: 12, to: 15, weight: 1.15}

@@ -2,11 +2,11 @@
 
 Layout as in the figure: sensors 1..4, a first hidden layer 8..11 (one neuron per
 sensor), a second hidden layer 12..15, motors 5..7. The thesis gives no weights; these
-are designed, not evolved:
+are designed, not evolved (defaults tuned by a 60-sample random search on rail:hind):
 
 - 8..10 copy the three joint angles (tanh of the angle); 11 turns the foot sensor
   (0 = air, ~0.5 = contact) into a signed contact signal, tanh(4 * foot - 1).
-- 12 is the state neuron: self-excitation 2 makes it bistable (a hysteresis), so it
+- 12 is the state neuron: self-excitation 1.2 makes it bistable (a hysteresis), so it
   stays in stance (o < 0) or swing (o > 0) until the TC angle crosses a switching point:
   near the posterior extreme (TC-angle -> +1) it flips to swing, near the anterior
   extreme to stance. Foot contact pushes towards stance, so a touchdown ends a swing.
@@ -21,11 +21,11 @@ from nets.seeds.basic import io_neurons
 
 
 def stick_insect(
-    state_self: float = 2.0,
-    angle_to_state: float = 1.5,
-    contact_to_state: float = -0.3,
-    drive: float = 2.0,
-    motor_gain: float = 1.5,
+    state_self: float = 1.2,
+    angle_to_state: float = 1.4,
+    contact_to_state: float = -1.3,
+    drive: float = 2.3,
+    motor_gain: float = 1.4,
 ) -> Net:
     """Build the net; the parameters are the state neuron's and the drives' weights."""
     hidden = (

@@ -1,0 +1,116 @@
+"""``ens3 replay``: run one trial of a net in a world and print its fitness terms."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from nets.errors import InputError
+
+WORLD_HELP = "rail:hind, rail:middle, rail:fore, hexapod or hexapod:MORPHOLOGY"
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    replay = subparsers.add_parser("replay", help="run one trial of a net and print its fitness")
+    replay.add_argument("net", metavar="NET", help="net file (YAML) or seed:NAME")
+    replay.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="seed net parameter (repeatable)",
+    )
+    replay.add_argument("--world", required=True, help=WORLD_HELP)
+    replay.add_argument(
+        "--scenario",
+        default="flat",
+        help="scenario name or YAML file (default flat; see 'ens3 scenarios')",
+    )
+    replay.add_argument("--steps", type=int, default=1000, help="net steps (default 1000)")
+    replay.add_argument(
+        "--warmup", type=int, default=20, help="net steps before fitness counts (default 20)"
+    )
+    replay.add_argument("--seed", type=int, default=0, help="trial seed (default 0)")
+    replay.add_argument(
+        "--noise", type=float, default=0.02, help="sd of sensor and motor noise (default 0.02)"
+    )
+    replay.add_argument("--trace", metavar="CSV", help="write the per-step trace here")
+    replay.add_argument("--gif", metavar="GIF", help="render frames headless into a GIF")
+    replay.add_argument("--gui", action="store_true", help="show the pybullet window")
+    replay.add_argument("--json", action="store_true", help="print one JSON object")
+    replay.set_defaults(func=cmd_replay)
+
+
+def cmd_replay(args: argparse.Namespace) -> int:
+    from nets import resolve_net
+    from scenarios import load_scenario
+    from sim.executor import run_trial
+    from sim.render import GifRecorder
+    from sim.world import has_display, make_world, parse_world_name
+
+    parse_world_name(args.world)
+    if args.steps <= args.warmup:
+        raise InputError(
+            f"--steps ({args.steps}) must exceed --warmup ({args.warmup})", key="--steps"
+        )
+    if args.gui and not has_display():
+        raise InputError(
+            "--gui needs a display and none was found (DISPLAY is not set); "
+            "use --gif to render frames headless instead",
+            key="--gui",
+        )
+    net = resolve_net(args.net, args.param)
+    scenario = load_scenario(args.scenario)
+    world = make_world(args.world, gui=args.gui)
+    recorder = GifRecorder() if args.gif else None
+    on_step = recorder
+    if args.gui:
+        on_step = _realtime(world, recorder)
+    result = run_trial(
+        net,
+        world,
+        scenario,
+        args.steps,
+        args.seed,
+        warmup=args.warmup,
+        noise=args.noise,
+        record=bool(args.trace),
+        on_step=on_step,
+    )
+    if args.trace:
+        result.trace.write_csv(args.trace)
+    if recorder is not None:
+        recorder.save(args.gif, result.net_dt * recorder.every)
+    world.close()
+    if args.json:
+        print(json.dumps(result.as_dict()))
+        return 0
+    _print_result(result, args)
+    return 0
+
+
+def _realtime(world, recorder):
+    import time
+
+    def on_step(w, t):
+        if recorder is not None:
+            recorder(w, t)
+        time.sleep(world.options.time_step * 10)
+
+    return on_step
+
+
+def _print_result(result, args: argparse.Namespace) -> None:
+    status = f"FAILED ({result.failure})" if result.failed else "ok"
+    print(
+        f"{result.world} on {result.scenario.name}, {result.steps_run} of {result.steps} "
+        f"steps, seed {args.seed}: {status}"
+    )
+    for key, value in result.fitness_terms.items():
+        print(f"  {key:<20} {value:.6g}")
+    contacts = ", ".join(f"{leg} {frac:.2f}" for leg, frac in result.foot_contact_fraction.items())
+    print(f"  foot contact         {contacts}")
+    if args.trace:
+        print(f"wrote {args.trace}")
+    if args.gif:
+        print(f"wrote {args.gif}")

@@ -1,0 +1,59 @@
+"""Headless frames with pybullet's software renderer (TinyRenderer) and a GIF writer."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pybullet as p
+
+
+@dataclass(kw_only=True)
+class GifRecorder:
+    """Renders a frame every ``every`` net steps, following the body; writes an animated GIF."""
+
+    width: int = 320
+    height: int = 240
+    every: int = 2
+    """Net steps per frame (the default 2 gives 5 frames per simulated second)."""
+    distance: float = 0.45
+    frames: list[np.ndarray] = field(default_factory=list)
+
+    def __call__(self, world, t: int) -> None:
+        if t % self.every:
+            return
+        x, _, z = world.body_position
+        target = [x, 0.0, max(z - 0.03, 0.0)]
+        eye = [x + 0.5 * self.distance, -self.distance, z + 0.5 * self.distance]
+        view = p.computeViewMatrix(eye, target, [0, 0, 1], physicsClientId=world.client)
+        projection = p.computeProjectionMatrixFOV(
+            40, self.width / self.height, 0.01, 5.0, physicsClientId=world.client
+        )
+        image = p.getCameraImage(
+            self.width,
+            self.height,
+            view,
+            projection,
+            renderer=p.ER_TINY_RENDERER,
+            physicsClientId=world.client,
+        )
+        rgba = np.reshape(np.asarray(image[2], dtype=np.uint8), (self.height, self.width, 4))
+        self.frames.append(rgba[..., :3].copy())
+
+    def save(self, path: str | Path, seconds_per_frame: float) -> Path:
+        """Write the frames as a looping GIF playing at simulated speed."""
+        from PIL import Image
+
+        if not self.frames:
+            raise ValueError("no frames recorded")
+        images = [Image.fromarray(frame) for frame in self.frames]
+        path = Path(path)
+        images[0].save(
+            path,
+            save_all=True,
+            append_images=images[1:],
+            loop=0,
+            duration=max(20, int(1000 * seconds_per_frame)),
+        )
+        return path
