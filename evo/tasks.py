@@ -133,7 +133,12 @@ class KinematicLegTask:
 
 # ---- pybullet worlds -----------------------------------------------------------------
 class SimTask:
-    """A pybullet world of :mod:`sim`, built once, driven by :func:`sim.executor.run_trial`."""
+    """A pybullet world of :mod:`sim`, built once, driven by :func:`sim.executor.run_trial`.
+
+    The config's ``steps`` are counted after ``warmup``; the executor counts the warm-up
+    inside its ``steps``, so it gets ``warmup + steps``. A trial the executor reports as
+    failed (the physics blew up) raises :class:`PhysicsFailure`, which fails the individual.
+    """
 
     def __init__(self, world: str) -> None:
         from sim import executor
@@ -142,7 +147,7 @@ class SimTask:
         self._executor = executor
         self._world = make_world(world)
         self._scenarios: dict[str, Any] = {}
-        self.terms = tuple(sim_terms())
+        self.terms = sim_terms()
         self.default_weights = {"forward_distance": 1.0}
 
     def run_trial(
@@ -164,35 +169,46 @@ class SimTask:
             net,
             self._world,
             self._scenarios[scenario],
-            steps,
+            warmup + steps,
             seed,
             warmup=warmup,
             noise=noise,
             record=record,
         )
+        if result.failed:
+            raise PhysicsFailure(result.failure or "the physics blew up")
         terms = {k: float(v) for k, v in result.fitness_terms.items()}
-        traces = _traces_of(result) if record else None
+        traces = trace_columns(result.trace) if record and result.trace is not None else None
         return TrialOutcome(terms=terms, traces=traces)
 
 
-def _traces_of(result: Any) -> dict[str, list[float]] | None:
-    """Per-step traces from an executor result, whatever name it keeps them under."""
-    trace = getattr(result, "trace", None) or getattr(result, "traces", None)
-    if trace is None:
-        return None
-    if isinstance(trace, Mapping):
-        return {str(k): [float(x) for x in np.asarray(v).ravel()] for k, v in trace.items()}
-    return None
+class PhysicsFailure(RuntimeError):
+    """The executor ended a trial early because the simulation became invalid."""
+
+
+def trace_columns(trace: Any) -> dict[str, list[float]]:
+    """A :class:`sim.trace.Trace` as named columns (its CSV layout, without 'step')."""
+    rows = np.column_stack(
+        [
+            trace.time,
+            trace.body_position,
+            trace.body_orientation,
+            trace.sensors,
+            trace.motors,
+            trace.neurons,
+            trace.foot_contacts.astype(float),
+        ]
+    )
+    names = trace.columns[1:]
+    return {name: rows[:, i].tolist() for i, name in enumerate(names)}
 
 
 def sim_terms() -> tuple[str, ...]:
-    """Fitness term names the pybullet executor reports."""
-    from sim import executor
+    """Fitness term names the pybullet executor reports (read off an empty result)."""
+    from sim.executor import TrialResult
 
-    names = getattr(executor, "FITNESS_TERMS", None)
-    if names is None:
-        raise RuntimeError("sim.executor does not declare FITNESS_TERMS")
-    return tuple(names)
+    empty = TrialResult(world="", scenario=None, steps=0, warmup=0, net_dt=0.0)
+    return tuple(empty.fitness_terms)
 
 
 # ---- lookup and validation (main process, no world is built) ----------------------------
