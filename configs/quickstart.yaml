@@ -1,5 +1,5 @@
 # Quick start: one hind leg on the rail learns to walk from the empty net.
-# About 3 minutes on 2 cores:  ens3 evolve configs/quickstart.yaml --out runs/quickstart --jobs 2
+# About 2-3 minutes on 2 cores:  ens3 evolve configs/quickstart.yaml --out runs/quickstart --jobs 2
 world: rail:hind
 seeds: [seed:empty]          # only the 4 sensor and 3 motor neurons, no synapses
 scenarios: [flat, small-obstacles]
@@ -8,7 +8,7 @@ warmup: 20
 trials: 1
 noise: 0.02
 seed: 1
-generations: 60
+generations: 40
 fitness:
   forward_distance: 1.0      # walk forward along the rail
   smooth_oscillation: 0.02   # a little reward for large, smooth joint movements
@@ -17,7 +17,7 @@ population:
   pressure: 0.55
   keep_best: 2
 variation:
-  weight: {probability: 0.3, sigma: {0: 1.0, 40: 0.5}, limit: 20}
+  weight: {probability: 0.3, sigma: {0: 1.0, 25: 0.5}, limit: 20}
   bias: {probability: 0.2, sigma: 0.5, limit: 10}
   insert_synapse: {probability: 0.08, sigma: 1.5}
   insert_neuron: {probability: 0.04, connectivity: 0.5, max_hidden: 4, sigma: 1.5}

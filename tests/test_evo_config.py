@@ -34,10 +34,13 @@ def test_readme_config_reference_matches_the_option_table():
     checked = 0
     for doc in docs:
         text = doc.read_text() if doc.exists() else ""
-        match = re.search(r"<!-- config-reference:start -->\n(.*?)<!-- config-reference:end -->",
-                          text, re.S)
+        match = re.search(
+            r"<!-- config-reference:start -->\n(.*?)<!-- config-reference:end -->", text, re.S
+        )
         if match:
-            assert match.group(1) == table, f"{doc.name} is out of date: ens3 evolve --describe-config"
+            assert match.group(1) == table, (
+                f"{doc.name} is out of date: ens3 evolve --describe-config"
+            )
             checked += 1
     assert checked >= 1
 
@@ -47,8 +50,9 @@ def test_empty_file_gives_all_defaults(tmp_path):
 
 
 def test_schedule_in_mapping_and_list_form_resolves_per_generation():
-    config = parse_config_text("variation: {weight: {sigma: {0: 1.0, 50: 0.2}}}\n"
-                               "population: {size: [[0, 10], [5, 30]]}")
+    config = parse_config_text(
+        "variation: {weight: {sigma: {0: 1.0, 50: 0.2}}}\npopulation: {size: [[0, 10], [5, 30]]}"
+    )
     assert isinstance(config.variation.weight.sigma, Schedule)
     assert config.at(49).variation.weight.sigma == 1.0
     assert config.at(50).variation.weight.sigma == 0.2
@@ -66,11 +70,17 @@ def test_fitness_weights_may_be_schedules():
         ("populaton: {size: 3}", "populaton", "did you mean 'population'"),
         ("population: {size: 2.5}", "population.size", "expected an integer"),
         ("population: {size: zero}", "population.size", "expected an integer"),
-        ("variation: {weight: {probability: 1.5}}", "variation.weight.probability",
-         "between 0 and 1"),
+        (
+            "variation: {weight: {probability: 1.5}}",
+            "variation.weight.probability",
+            "between 0 and 1",
+        ),
         ("mode: structur", "mode", "did you mean 'structure'"),
-        ("restrictions: {no_sensor_feedback: 1}", "restrictions.no_sensor_feedback",
-         "true or false"),
+        (
+            "restrictions: {no_sensor_feedback: 1}",
+            "restrictions.no_sensor_feedback",
+            "true or false",
+        ),
         ("seed: {0: 1}", "seed", "expected an integer"),
         ("population: {min_size: 50, max_size: 10}", "population.min_size", "exceeds"),
     ],
@@ -103,7 +113,9 @@ def test_semantic_problems_are_input_errors(tmp_path, text, expected):
 
 def test_seed_net_must_fit_the_world(tmp_path):
     with pytest.raises(InputError, match="needs 24 and 18"):
-        prepare(write(tmp_path, "world: hexapod\nseeds: [{net: 'seed:empty', params: {world: rail}}]\n"))
+        prepare(
+            write(tmp_path, "world: hexapod\nseeds: [{net: 'seed:empty', params: {world: rail}}]\n")
+        )
 
 
 def test_seed_with_world_parameter_takes_the_run_world(tmp_path):

@@ -48,14 +48,33 @@ def test_run_writes_every_artefact(tmp_path):
     out = tmp_path / "run"
     state = evolve(config(tmp_path), out)
     assert state.finished and state.generation == 5
-    for name in ("config.yaml", "control.yaml", "log.csv", "lineage.csv", "events.log",
-                 "best.yaml", "fitness.png", "checkpoint.pkl", "replay.json",
-                 "replay-trace.csv", "best/gen-00000.yaml", "best/gen-00005.yaml"):
+    for name in (
+        "config.yaml",
+        "control.yaml",
+        "log.csv",
+        "lineage.csv",
+        "events.log",
+        "best.yaml",
+        "fitness.png",
+        "checkpoint.pkl",
+        "replay.json",
+        "replay-trace.csv",
+        "best/gen-00000.yaml",
+        "best/gen-00005.yaml",
+    ):
         assert (out / name).exists(), name
     rows = log_without_seconds(out)
     assert [int(r["generation"]) for r in rows] == list(range(6))
-    assert {"best_fitness", "mean_fitness", "median_fitness", "best_hidden", "best_synapses",
-            "evaluations", "population", "best_forward_distance"} <= set(rows[0])
+    assert {
+        "best_fitness",
+        "mean_fitness",
+        "median_fitness",
+        "best_hidden",
+        "best_synapses",
+        "evaluations",
+        "population",
+        "best_forward_distance",
+    } <= set(rows[0])
     best = loads_net((out / "best.yaml").read_text())
     assert best.meta["generation"] == 5
 
@@ -89,16 +108,24 @@ def test_one_and_two_loky_workers_give_identical_results(tmp_path):
     evolve(config(tmp_path, generations=3), tmp_path / "one", jobs=1)
     evolve(config(tmp_path, generations=3), tmp_path / "two", jobs=2)
     assert log_without_seconds(tmp_path / "one") == log_without_seconds(tmp_path / "two")
-    assert (tmp_path / "one" / "best.yaml").read_text() == (tmp_path / "two" / "best.yaml").read_text()
+    assert (tmp_path / "one" / "best.yaml").read_text() == (
+        tmp_path / "two" / "best.yaml"
+    ).read_text()
 
 
 def test_dask_backend_on_a_local_cluster_gives_identical_results(tmp_path):
     distributed = pytest.importorskip("distributed")
     evolve(config(tmp_path, generations=3), tmp_path / "loky", jobs=2)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
-                                  dashboard_address=None) as cluster:
-        evolve(config(tmp_path, generations=3), tmp_path / "dask", jobs=2, backend="dask",
-               scheduler=cluster.scheduler_address)
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None
+    ) as cluster:
+        evolve(
+            config(tmp_path, generations=3),
+            tmp_path / "dask",
+            jobs=2,
+            backend="dask",
+            scheduler=cluster.scheduler_address,
+        )
     assert log_without_seconds(tmp_path / "loky") == log_without_seconds(tmp_path / "dask")
 
 
@@ -107,7 +134,9 @@ def test_resume_continues_to_the_same_result(tmp_path):
     evolve(config(tmp_path, generations=6), tmp_path / "part", overrides={"generations": 3})
     resume(tmp_path / "part", generations=6)
     assert log_without_seconds(tmp_path / "full") == log_without_seconds(tmp_path / "part")
-    assert (tmp_path / "full" / "best.yaml").read_text() == (tmp_path / "part" / "best.yaml").read_text()
+    assert (tmp_path / "full" / "best.yaml").read_text() == (
+        tmp_path / "part" / "best.yaml"
+    ).read_text()
     assert "resumed after generation 2" in (tmp_path / "part" / "events.log").read_text()
 
 
@@ -116,8 +145,16 @@ def test_run_killed_with_sigkill_and_resumed_matches_uninterrupted_run(tmp_path)
     path = config(tmp_path, generations=generations)
     evolve(path, tmp_path / "full")
     out = tmp_path / "killed"
-    command = [sys.executable, "-m", "evo.cli", "evolve", str(path), "--out", str(out),
-               "--no-progress"]
+    command = [
+        sys.executable,
+        "-m",
+        "evo.cli",
+        "evolve",
+        str(path),
+        "--out",
+        str(out),
+        "--no-progress",
+    ]
     process = subprocess.Popen(command, stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline:
@@ -129,8 +166,11 @@ def test_run_killed_with_sigkill_and_resumed_matches_uninterrupted_run(tmp_path)
     process.wait()
     rows_before = len(log_without_seconds(out))
     assert rows_before < generations, "the run was killed before it finished"
-    result = subprocess.run([sys.executable, "-m", "evo.cli", "evolve", "--resume", str(out),
-                             "--no-progress"], capture_output=True, text=True)
+    result = subprocess.run(
+        [sys.executable, "-m", "evo.cli", "evolve", "--resume", str(out), "--no-progress"],
+        capture_output=True,
+        text=True,
+    )
     assert result.returncode == 0, result.stderr
     assert log_without_seconds(tmp_path / "full") == log_without_seconds(out)
     assert (tmp_path / "full" / "best.yaml").read_text() == (out / "best.yaml").read_text()
@@ -141,8 +181,9 @@ def test_control_yaml_changes_apply_at_next_generation_and_are_logged(tmp_path):
     evolve(config(tmp_path, generations=2), out)
     control = (out / "control.yaml").read_text()
     assert "size: 16" in control
-    (out / "control.yaml").write_text(control.replace("size: 16", "size: 40")
-                                      .replace("generations: 2", "generations: 4"))
+    (out / "control.yaml").write_text(
+        control.replace("size: 16", "size: 40").replace("generations: 2", "generations: 4")
+    )
     state = resume(out)
     assert state.generation == 3
     events = (out / "events.log").read_text()
@@ -197,8 +238,20 @@ def test_a_trial_that_raises_marks_the_individual_failed_and_the_run_goes_on(tmp
 
 
 def test_a_dying_worker_fails_only_its_own_job():
-    jobs = [TrialJob(individual=i, world="none", net=seed_net("empty"), scenario="flat",
-                     trial=0, steps=5, warmup=0, noise=0.0, seed=i) for i in range(6)]
+    jobs = [
+        TrialJob(
+            individual=i,
+            world="none",
+            net=seed_net("empty"),
+            scenario="flat",
+            trial=0,
+            steps=5,
+            warmup=0,
+            noise=0.0,
+            seed=i,
+        )
+        for i in range(6)
+    ]
 
     class DyingPool:
         def __call__(self, tasks):
@@ -219,16 +272,27 @@ def test_a_dying_worker_fails_only_its_own_job():
 
 
 def test_fitness_is_weighted_mean_minus_costs():
-    reports = [TrialReport(1, "flat", 0, {"a": 1.0, "b": 4.0}),
-               TrialReport(1, "flat", 1, {"a": 3.0, "b": 0.0})]
+    reports = [
+        TrialReport(1, "flat", 0, {"a": 1.0, "b": 4.0}),
+        TrialReport(1, "flat", 1, {"a": 3.0, "b": 0.0}),
+    ]
     value, terms, error = fitness_of(reports, {"a": 2.0, "b": 0.5}, (2, 5), 0.1, 0.01)
     assert error is None and terms == {"a": 2.0, "b": 2.0}
     assert value == pytest.approx(2 * 2 + 0.5 * 2 - 0.2 - 0.05)
 
 
 def test_trial_result_does_not_depend_on_the_worker_history():
-    job = TrialJob(individual=1, world="none", net=seed_net("oscillator"), scenario="flat",
-                   trial=0, steps=50, warmup=0, noise=0.02, seed=11)
+    job = TrialJob(
+        individual=1,
+        world="none",
+        net=seed_net("oscillator"),
+        scenario="flat",
+        trial=0,
+        steps=50,
+        warmup=0,
+        noise=0.02,
+        seed=11,
+    )
     first = run_job(job)
     run_job(TrialJob(**{**job.__dict__, "seed": 99}))
     assert run_job(job) == first
@@ -239,3 +303,17 @@ def test_store_refuses_a_directory_without_run_state(tmp_path):
 
     with pytest.raises(InputError, match="not a run directory"):
         RunStore.open(tmp_path)
+
+
+def test_pybullet_rail_run_is_identical_for_one_and_two_workers(tmp_path):
+    text = (
+        "world: rail:hind\nscenarios: [flat]\nsteps: 20\nwarmup: 5\ngenerations: 2\n"
+        "population: {size: 4, min_size: 2}\n"
+    )
+    path = tmp_path / "rail.yaml"
+    path.write_text(text)
+    evolve(path, tmp_path / "one", jobs=1)
+    evolve(path, tmp_path / "two", jobs=2)
+    assert log_without_seconds(tmp_path / "one") == log_without_seconds(tmp_path / "two")
+    header = (tmp_path / "one" / "replay-trace.csv").read_text().splitlines()[0]
+    assert "body_x" in header and "neuron:" in header

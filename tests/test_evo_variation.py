@@ -67,12 +67,18 @@ def test_operators_do_not_change_their_input_net():
 
 def test_protected_synapses_and_neurons_are_never_changed():
     net = oscillator()
-    net = replace(net, synapses=tuple(replace(s, protected=True) for s in net.synapses),
-                  neurons=tuple(replace(n, protected=True) for n in net.neurons))
+    net = replace(
+        net,
+        synapses=tuple(replace(s, protected=True) for s in net.synapses),
+        neurons=tuple(replace(n, protected=True) for n in net.neurons),
+    )
     everything = Variation(
-        weight=WeightChange(probability=1.0), bias=BiasChange(probability=1.0),
-        delete_synapse=DeleteSynapse(probability=1.0), delete_neuron=DeleteNeuron(probability=1.0),
-        insert_synapse=InsertSynapse(probability=0.0), insert_neuron=InsertNeuron(probability=0.0),
+        weight=WeightChange(probability=1.0),
+        bias=BiasChange(probability=1.0),
+        delete_synapse=DeleteSynapse(probability=1.0),
+        delete_neuron=DeleteNeuron(probability=1.0),
+        insert_synapse=InsertSynapse(probability=0.0),
+        insert_neuron=InsertNeuron(probability=0.0),
     )
     for seed in range(10):
         assert vary(net, everything, Restrictions(), "structure", rng(seed)) == net
@@ -94,8 +100,9 @@ def test_insert_synapse_respects_all_restrictions():
 
 def test_no_sensor_to_motor_forbids_only_input_output_shortcuts():
     net = seed_net("empty")
-    grown = insert_synapses(net, InsertSynapse(probability=1.0),
-                            Restrictions(no_sensor_to_motor=True), rng())
+    grown = insert_synapses(
+        net, InsertSynapse(probability=1.0), Restrictions(no_sensor_to_motor=True), rng()
+    )
     inputs, outputs = {n.id for n in net.inputs}, {n.id for n in net.outputs}
     assert not any(s.source in inputs and s.target in outputs for s in grown.synapses)
 
@@ -115,14 +122,17 @@ def test_insert_neuron_stops_at_max_hidden():
 
 
 def test_inserted_neuron_without_any_synapse_is_dropped():
-    net = insert_neurons(seed_net("empty"), InsertNeuron(probability=1.0, connectivity=0.0),
-                         Restrictions(), rng())
+    net = insert_neurons(
+        seed_net("empty"), InsertNeuron(probability=1.0, connectivity=0.0), Restrictions(), rng()
+    )
     assert net.hidden == ()
 
 
 def test_delete_synapse_removes_hidden_neurons_left_isolated():
-    net = Net(neurons=(Neuron(1, "input"), Neuron(2, "output"), Neuron(3, "hidden")),
-              synapses=(Synapse(1, 3, 1.0), Synapse(3, 2, 1.0), Synapse(1, 2, 1.0, protected=True)))
+    net = Net(
+        neurons=(Neuron(1, "input"), Neuron(2, "output"), Neuron(3, "hidden")),
+        synapses=(Synapse(1, 3, 1.0), Synapse(3, 2, 1.0), Synapse(1, 2, 1.0, protected=True)),
+    )
     pruned = delete_synapses(net, DeleteSynapse(probability=1.0), rng())
     assert pruned.hidden == ()
     assert [s.key for s in pruned.synapses] == [(1, 2, 0)]
@@ -134,9 +144,11 @@ def test_delete_neuron_removes_its_synapses():
 
 
 def test_parameters_mode_keeps_the_structure():
-    params = Variation(insert_synapse=InsertSynapse(probability=1.0),
-                       delete_neuron=DeleteNeuron(probability=1.0),
-                       weight=WeightChange(probability=1.0))
+    params = Variation(
+        insert_synapse=InsertSynapse(probability=1.0),
+        delete_neuron=DeleteNeuron(probability=1.0),
+        weight=WeightChange(probability=1.0),
+    )
     net = oscillator()
     varied = vary(net, params, Restrictions(), "parameters", rng())
     assert [s.key for s in varied.synapses] == [s.key for s in net.synapses]
