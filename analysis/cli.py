@@ -1,0 +1,326 @@
+"""CLI commands of the analysis package: ``ens3 analyse hysteresis|dynamics|scan``,
+``ens3 plot`` and (registered by ``nets.cli``) ``ens3 net draw``.
+
+Parsing and printing only; every command is one or two library calls.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+
+from analysis.bench import parse_settings
+from analysis.parameters import Axis, Variation, bias, held, seed_parameter, weight
+from nets.cli import add_net_argument
+from nets.errors import InputError
+from nets.model import Net
+from nets.resolve import resolve_net
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add ``analyse`` (with its sub-commands) and ``plot`` to the ``ens3`` command."""
+    analyse = subparsers.add_parser("analyse", help="hysteresis sweeps and dynamics of a net")
+    commands = analyse.add_subparsers(dest="analyse_command", required=True, metavar="COMMAND")
+
+    hysteresis = commands.add_parser(
+        "hysteresis", help="sweep an input up and down, report switching points and loop width"
+    )
+    add_net_argument(hysteresis)
+    hysteresis.add_argument(
+        "--input",
+        required=True,
+        metavar="ID_OR_LABEL",
+        help="neuron to sweep (an input; any other neuron is clamped)",
+    )
+    hysteresis.add_argument(
+        "--output",
+        required=True,
+        metavar="ID_OR_LABEL",
+        help="neuron whose output is recorded (any neuron)",
+    )
+    hysteresis.add_argument("--lo", type=float, default=-2.0, help="sweep start (default -2)")
+    hysteresis.add_argument("--hi", type=float, default=2.0, help="turning point (default 2)")
+    hysteresis.add_argument(
+        "--points", type=int, default=201, help="sweep values per branch (default 201)"
+    )
+    hysteresis.add_argument(
+        "--hold", type=int, default=50, help="net updates per sweep value (default 50)"
+    )
+    hysteresis.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="ID_OR_LABEL=VALUE",
+        help="hold another neuron fixed (input value or clamp; repeatable)",
+    )
+    hysteresis.add_argument(
+        "--min-jump",
+        type=float,
+        default=0.3,
+        help="smallest output jump that counts as a switch (default 0.3)",
+    )
+    hysteresis.add_argument("--plot", metavar="PNG", help="draw the loop into this file")
+    hysteresis.add_argument("--json", action="store_true", help="print one JSON object")
+    hysteresis.set_defaults(func=cmd_hysteresis)
+
+    dynamics = commands.add_parser(
+        "dynamics", help="fixed point, period and transient under constant inputs"
+    )
+    add_net_argument(dynamics)
+    _add_constant_inputs(dynamics)
+    dynamics.add_argument("--json", action="store_true", help="print one JSON object")
+    dynamics.set_defaults(func=cmd_dynamics)
+
+    scan = commands.add_parser("scan", help="period or output range against one parameter")
+    add_net_argument(scan)
+    scan.add_argument(
+        "--vary",
+        required=True,
+        metavar="SPEC",
+        help="weight:SOURCE:TARGET, bias:NEURON, input:NEURON or param:SEED_PARAMETER",
+    )
+    scan.add_argument("--from", dest="start", type=float, required=True, help="first value")
+    scan.add_argument("--to", dest="stop", type=float, required=True, help="last value")
+    scan.add_argument("--points", type=int, default=21, help="values (default 21)")
+    scan.add_argument(
+        "--neuron",
+        required=True,
+        metavar="ID_OR_LABEL",
+        help="neuron whose output range is reported",
+    )
+    _add_constant_inputs(scan)
+    scan.add_argument("--plot", metavar="PNG", help="draw the scan into this file")
+    scan.add_argument(
+        "--measure",
+        choices=("period", "range"),
+        default="period",
+        help="what --plot shows (default period)",
+    )
+    scan.add_argument("--json", action="store_true", help="print one JSON object")
+    scan.set_defaults(func=cmd_scan)
+
+    plot = subparsers.add_parser("plot", help="fitness curves of one or several run directories")
+    plot.add_argument("runs", nargs="+", metavar="RUN_DIR", help="run directories (or log.csv)")
+    plot.add_argument("--out", required=True, help="output PNG")
+    plot.set_defaults(func=cmd_plot)
+
+
+def register_net_draw(net_subparsers: argparse._SubParsersAction) -> None:
+    """Add ``draw`` under ``ens3 net`` (called by ``nets.cli``, which owns ``net``)."""
+    draw = net_subparsers.add_parser("draw", help="draw a net as a graph (PNG), activity as GIF")
+    add_net_argument(draw)
+    draw.add_argument("--out", required=True, help="output PNG")
+    draw.add_argument(
+        "--weights",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="write weights next to synapses (default: nets of <= 16 synapses)",
+    )
+    draw.add_argument("--gif", metavar="GIF", help="also animate activity over a run")
+    draw.add_argument(
+        "--trace",
+        metavar="NPY",
+        help="recorded outputs for --gif (steps x neurons .npy); without it the "
+        "net runs --steps updates from reset under --input values",
+    )
+    draw.add_argument("--steps", type=int, default=60, help="updates for --gif (default 60)")
+    draw.add_argument(
+        "--input",
+        action="append",
+        default=[],
+        metavar="ID_OR_LABEL=VALUE",
+        help="constant input value for --gif (repeatable; others are 0)",
+    )
+    draw.add_argument("--fps", type=int, default=10, help="GIF frames per second (default 10)")
+    draw.set_defaults(func=cmd_draw)
+
+
+def _add_constant_inputs(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--input",
+        action="append",
+        default=[],
+        metavar="ID_OR_LABEL=VALUE",
+        help="constant value of an input neuron (repeatable; others are 0)",
+    )
+    parser.add_argument(
+        "--steps",
+        type=int,
+        default=2000,
+        help="updates from reset; the second half is the attractor (default 2000)",
+    )
+    parser.add_argument(
+        "--tolerance",
+        type=float,
+        default=1e-6,
+        help="largest change still counted as a repeat (default 1e-6)",
+    )
+
+
+def _constant_inputs(net: Net, pairs: list[str]) -> dict[str, float]:
+    settings = parse_settings(pairs, "--input")
+    for ref in settings:
+        if net.neuron(ref).role != "input":
+            raise InputError(f"--input {ref!r}: neuron {net.neuron(ref).id} is not an input neuron")
+    return settings
+
+
+# ---- commands -------------------------------------------------------------------------
+def cmd_hysteresis(args: argparse.Namespace) -> int:
+    from analysis.hysteresis import SweepConfig, sweep
+
+    net = resolve_net(args.net, args.param)
+    config = SweepConfig(lo=args.lo, hi=args.hi, points=args.points, hold=args.hold)
+    result = sweep(
+        net,
+        input=args.input,
+        outputs=[args.output],
+        config=config,
+        settings=parse_settings(args.set),
+    )
+    if args.plot:
+        from analysis.figures import sweep_figure
+
+        sweep_figure(result, path=args.plot)
+    if args.json:
+        print(json.dumps(result.as_dict(min_jump=args.min_jump)))
+        return 0
+    loop = result.loop(min_jump=args.min_jump)
+    print(
+        f"sweep of {result.swept} from {config.lo:g} to {config.hi:g} and back "
+        f"({config.points} values, {config.hold} steps each), output {loop.output}"
+    )
+    print(f"switch up:   {_number(loop.switch_up)}")
+    print(f"switch down: {_number(loop.switch_down)}")
+    print(f"width:       {_number(loop.width)}")
+    print(f"loop area:   {loop.area:.4g}")
+    if args.plot:
+        print(f"wrote {args.plot}")
+    return 0
+
+
+def cmd_dynamics(args: argparse.Namespace) -> int:
+    from analysis.dynamics import attractor
+
+    net = resolve_net(args.net, args.param)
+    found = attractor(
+        net, settings=_constant_inputs(net, args.input), steps=args.steps, tolerance=args.tolerance
+    )
+    if args.json:
+        print(json.dumps(found.as_dict()))
+        return 0
+    print(f"attractor:   {found.kind}")
+    print(f"period:      {_number(found.period)}")
+    print(f"mean period: {_number(found.mean_period)}")
+    steps = "" if found.transient is None else " steps"
+    print(f"transient:   {_number(found.transient)}{steps}")
+    width = max(len(name) for name in found.names)
+    print(f"{'neuron':<{width}}  {'low':>8}  {'high':>8}  {'last':>8}")
+    for name, low, high, last in zip(found.names, found.low, found.high, found.state, strict=True):
+        print(f"{name:<{width}}  {low:8.4f}  {high:8.4f}  {last:8.4f}")
+    return 0
+
+
+def cmd_scan(args: argparse.Namespace) -> int:
+    from analysis.dynamics import scan
+
+    net = resolve_net(args.net, args.param)
+    if args.points < 2:
+        raise InputError(f"--points must be at least 2, got {args.points}")
+    name, vary = parse_variation(args.vary)
+    axis = Axis(name=name, values=np.linspace(args.start, args.stop, args.points), vary=vary)
+    result = scan(
+        net,
+        axis,
+        neuron=args.neuron,
+        settings=_constant_inputs(net, args.input),
+        steps=args.steps,
+        tolerance=args.tolerance,
+    )
+    if args.plot:
+        from analysis.figures import scan_figure
+
+        scan_figure(result, measure=args.measure, path=args.plot)
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "parameter": result.parameter,
+                    "values": result.values.tolist(),
+                    "kind": list(result.kinds),
+                    "period": [None if np.isnan(p) else float(p) for p in result.periods],
+                    "low": result.low.tolist(),
+                    "high": result.high.tolist(),
+                }
+            )
+        )
+        return 0
+    print(f"{name:>10}  {'attractor':<12}  {'period':>8}  {'low':>8}  {'high':>8}")
+    for value, kind, period, low, high in zip(
+        result.values, result.kinds, result.periods, result.low, result.high, strict=True
+    ):
+        shown = "-" if np.isnan(period) else f"{period:.2f}"
+        print(f"{value:>10.4g}  {kind:<12}  {shown:>8}  {low:8.4f}  {high:8.4f}")
+    if args.plot:
+        print(f"wrote {args.plot}")
+    return 0
+
+
+def cmd_plot(args: argparse.Namespace) -> int:
+    from analysis.drawing import plot_fitness
+
+    plot_fitness(args.runs, path=args.out)
+    print(f"wrote {args.out}")
+    return 0
+
+
+def cmd_draw(args: argparse.Namespace) -> int:
+    from analysis.drawing import animate_activity, draw_net
+
+    net = resolve_net(args.net, args.param)
+    draw_net(net, path=args.out, weights=args.weights)
+    print(f"wrote {args.out}")
+    if args.gif:
+        if args.trace:
+            trace = _load_trace(args.trace)
+        else:
+            from analysis.dynamics import run_constant
+
+            trace = run_constant(net, settings=_constant_inputs(net, args.input), steps=args.steps)
+        animate_activity(net, trace, args.gif, fps=args.fps)
+        print(f"wrote {args.gif}")
+    return 0
+
+
+def parse_variation(spec: str) -> tuple[str, Variation]:
+    """``weight:S:T``, ``bias:N``, ``input:N`` or ``param:NAME`` as (axis name, variation)."""
+    kind, _, rest = spec.partition(":")
+    parts = rest.split(":") if rest else []
+    if kind == "weight" and len(parts) == 2:
+        return f"w({parts[0]}->{parts[1]})", weight(parts[0], parts[1])
+    if kind == "bias" and len(parts) == 1:
+        return f"bias({parts[0]})", bias(parts[0])
+    if kind == "input" and len(parts) == 1:
+        return parts[0], held(parts[0])
+    if kind == "param" and len(parts) == 1:
+        return parts[0], seed_parameter(parts[0])
+    raise InputError(
+        f"--vary expects weight:SOURCE:TARGET, bias:NEURON, input:NEURON or param:NAME, "
+        f"got {spec!r}"
+    )
+
+
+def _load_trace(path: str) -> np.ndarray:
+    try:
+        return np.load(Path(path), allow_pickle=False)
+    except (OSError, ValueError) as err:
+        raise InputError(f"cannot read trace {path}: {err}") from None
+
+
+def _number(value: float | int | None) -> str:
+    if value is None:
+        return "none"
+    return f"{value:.4g}" if isinstance(value, float) else str(value)
