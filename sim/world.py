@@ -132,7 +132,7 @@ class World:
         self.foot_contacts = np.zeros(len(legs), dtype=bool)
         self.feet_z = np.zeros(len(legs))
         self._foot_pos = np.zeros((len(legs), 3))
-        self._foot_orn = np.zeros((len(legs), 4))
+        self._foot_rot = np.zeros((len(legs), 9))
         self._sensors = np.zeros(self.n_sensors)
         self._noise_buf = np.zeros(max(self.n_sensors, self.n_motors))
         self.motor_command = np.zeros(self.n_motors)
@@ -297,11 +297,13 @@ class World:
             self.joint_torques[i] = state[3]
         c = self.client
         links = p.getLinkStates(robot.body_id, robot.feet, physicsClientId=c)
+        matrix = p.getMatrixFromQuaternion
+        rotations = self._foot_rot
         for i, link in enumerate(links):
             self._foot_pos[i] = link[4]
-            self._foot_orn[i] = link[5]
+            rotations[i] = matrix(link[5])
         self.feet_z[:] = self._foot_pos[:, 2]
-        self.feet_sensors.read(self._foot_pos, self._foot_orn, self.foot_readings)
+        self.feet_sensors.read(self._foot_pos, self._foot_rot.reshape(-1, 3, 3), self.foot_readings)
         contacts = self.foot_contacts
         contacts[:] = False
         feet = robot.feet
