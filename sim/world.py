@@ -54,7 +54,10 @@ class WorldOptions:
     time_step: float = 0.01
     """Physics step in seconds (100 Hz, as in the thesis)."""
     solver_iterations: int = 100
-    """Constraint solver iterations: 50 leaves servos off target, 10 collapses a loaded leg."""
+    """Constraint solver iterations. Measured (open-loop step pattern, 150 net steps): 100
+    and 200 agree (rail:hind 0.0149 vs 0.0141 ul/s, stance height 0.0700 vs 0.0703);
+    50 does not (0.0217 ul/s, 0.0800: the solver hands the servo extra force); at 10 the
+    standing hexapod sags 2 mm. 100 is the cheapest count that matches 200."""
     gravity: float = 9.81
     noise: float = 0.02
     """Default sd of the gaussian noise on every sensor and motor value (2 %, thesis)."""
