@@ -1,5 +1,5 @@
 # Quick start: one hind leg on the rail learns to walk from the empty net.
-# About 2-3 minutes on 2 cores:  ens3 evolve configs/quickstart.yaml --out runs/quickstart --jobs 2
+# About 2-3 minutes on 2 cores:  ens3 evolve configs/quickstart.yaml --out runs/quickstart
 world: rail:hind
 seeds: [seed:empty]          # only the 4 sensor and 3 motor neurons, no synapses
 scenarios: [flat, small-obstacles]

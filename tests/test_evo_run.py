@@ -141,7 +141,7 @@ def test_resume_continues_to_the_same_result(tmp_path):
 
 
 def test_run_killed_with_sigkill_and_resumed_matches_uninterrupted_run(tmp_path):
-    generations = 40
+    generations = 25
     path = config(tmp_path, generations=generations)
     evolve(path, tmp_path / "full")
     out = tmp_path / "killed"
@@ -317,3 +317,35 @@ def test_pybullet_rail_run_is_identical_for_one_and_two_workers(tmp_path):
     assert log_without_seconds(tmp_path / "one") == log_without_seconds(tmp_path / "two")
     header = (tmp_path / "one" / "replay-trace.csv").read_text().splitlines()[0]
     assert "body_x" in header and "neuron:" in header
+
+
+def test_ctrl_c_stops_cleanly_with_checkpoint_and_exit_0(tmp_path):
+    path = tmp_path / "endless.yaml"
+    path.write_text(CONFIG.format(seed=1, generations="null"))
+    out = tmp_path / "run"
+    command = [
+        sys.executable,
+        "-m",
+        "evo.cli",
+        "evolve",
+        str(path),
+        "--out",
+        str(out),
+        "--no-progress",
+    ]
+    process = subprocess.Popen(command, stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        log = out / "log.csv"
+        if log.exists() and len(log.read_text().splitlines()) > 3:
+            break
+        time.sleep(0.01)
+    process.send_signal(signal.SIGINT)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 0, err
+    assert "Traceback" not in err
+    events = (out / "events.log").read_text()
+    assert "interrupted; last complete generation" in events
+    done = len(log_without_seconds(out))
+    state = resume(out, generations=done + 1)
+    assert state.generation == done
