@@ -1,0 +1,46 @@
+"""The analysis notebooks run top to bottom and the committed copies are current."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import nbformat
+import pytest
+
+NOTEBOOKS = Path(__file__).resolve().parents[1] / "analysis" / "notebooks"
+
+
+def load_builder():
+    spec = importlib.util.spec_from_file_location("notebook_build", NOTEBOOKS / "build.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.fixture(scope="module")
+def builder():
+    return load_builder()
+
+
+def code_outputs(notebook) -> list[dict]:
+    return [o for cell in notebook.cells if cell.cell_type == "code" for o in cell.outputs]
+
+
+def test_hysteresis_notebook_runs_top_to_bottom_and_draws_figures(builder):
+    notebook = builder.execute(builder.build("hysteresis.ipynb"))
+    outputs = code_outputs(notebook)
+    assert not [o for o in outputs if o.get("output_type") == "error"]
+    images = [o for o in outputs if "image/png" in o.get("data", {})]
+    assert len(images) >= 4  # net, grid, one sweep, switch points against w
+    text = "".join(o.get("text", "") for o in outputs)
+    assert "largest |sweep - closed form|" in text
+
+
+def test_committed_hysteresis_notebook_matches_its_builder_and_keeps_figures(builder):
+    committed = nbformat.read(NOTEBOOKS / "hysteresis.ipynb", as_version=4)
+    fresh = builder.build("hysteresis.ipynb")
+    assert [c.source for c in committed.cells] == [c.source for c in fresh.cells], (
+        "run: python analysis/notebooks/build.py --execute"
+    )
+    assert any("image/png" in o.get("data", {}) for o in code_outputs(committed))
