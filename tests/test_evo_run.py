@@ -154,6 +154,8 @@ def test_run_killed_with_sigkill_and_resumed_matches_uninterrupted_run(tmp_path)
         "--out",
         str(out),
         "--no-progress",
+        "--jobs",
+        "1",
     ]
     process = subprocess.Popen(command, stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
     deadline = time.monotonic() + 60
@@ -332,6 +334,8 @@ def test_ctrl_c_stops_cleanly_with_checkpoint_and_exit_0(tmp_path):
         "--out",
         str(out),
         "--no-progress",
+        "--jobs",
+        "1",
     ]
     process = subprocess.Popen(command, stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 60
