@@ -1,21 +1,35 @@
-"""pybullet worlds (single-leg rail, hexapod), terrain builders and the executor."""
+"""pybullet worlds (single-leg rail, hexapod), terrain builders and the executor.
 
-from sim.executor import TrialResult, child_seed, run_trial, run_trials
-from sim.morphology import Morphology, list_morphologies, load_morphology
-from sim.world import HexapodWorld, RailWorld, World, WorldOptions, make_world, shared_world
+Names are loaded on first use, so ``import sim.cli`` (the CLI registering its commands)
+does not load pybullet.
+"""
 
-__all__ = [
-    "HexapodWorld",
-    "Morphology",
-    "RailWorld",
-    "TrialResult",
-    "World",
-    "WorldOptions",
-    "child_seed",
-    "list_morphologies",
-    "load_morphology",
-    "make_world",
-    "run_trial",
-    "run_trials",
-    "shared_world",
-]
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+_EXPORTS = {
+    "TrialResult": "sim.executor",
+    "child_seed": "sim.executor",
+    "run_trial": "sim.executor",
+    "run_trials": "sim.executor",
+    "Morphology": "sim.morphology",
+    "list_morphologies": "sim.morphology",
+    "load_morphology": "sim.morphology",
+    "HexapodWorld": "sim.world",
+    "RailWorld": "sim.world",
+    "World": "sim.world",
+    "WorldOptions": "sim.world",
+    "make_world": "sim.world",
+    "shared_world": "sim.world",
+}
+
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module 'sim' has no attribute {name!r}")
+    return getattr(importlib.import_module(module), name)

@@ -13,11 +13,11 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-import pybullet as p
 
 from nets import CompiledNet, Net, compile_net
 from nets.errors import InputError
 from scenarios import ResolvedScenario, Scenario, load_scenario
+from sim._pybullet import pybullet as p
 from sim.trace import Trace
 from sim.world import World, shared_world
 

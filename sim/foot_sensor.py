@@ -12,8 +12,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pybullet as p
 
+from sim._pybullet import pybullet as p
 from sim.morphology import Morphology
 from sim.robot import TERRAIN_GROUP
 

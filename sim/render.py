@@ -6,7 +6,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import pybullet as p
+
+from sim._pybullet import pybullet as p
 
 
 @dataclass(kw_only=True)

@@ -13,9 +13,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as p
 
 from nets.interface import JOINTS
+from sim._pybullet import pybullet as p
 from sim.morphology import Morphology
 
 ROBOT_GROUP = 4

@@ -12,9 +12,9 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-import pybullet as p
 
 from scenarios.model import ResolvedFeature, ResolvedScenario
+from sim._pybullet import pybullet as p
 from sim.robot import ROBOT_GROUP, TERRAIN_GROUP
 
 EXTENT = 20.0

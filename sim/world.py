@@ -19,7 +19,6 @@ import os
 from dataclasses import dataclass, replace
 
 import numpy as np
-import pybullet as p
 
 from nets.errors import InputError
 from nets.interface import (
@@ -33,6 +32,7 @@ from nets.interface import (
 )
 from nets.yamlio import suggest
 from scenarios.model import FLAT, ResolvedScenario, Scenario
+from sim._pybullet import pybullet as p
 from sim.foot_sensor import FootSensors
 from sim.morphology import Morphology, load_morphology
 from sim.robot import (
