@@ -12,11 +12,13 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+from evo.control import control_text
 from evo.evaluate import Evaluator
 from evo.run import Evolution, start_run
 from evo.setup import prepare
 from evo.store import RunState, RunStore, read_log
 from nets.errors import InputError
+from nets.netfile import write_atomic
 
 
 def evolve(
@@ -53,6 +55,10 @@ def resume(
             raise InputError(f"expected an integer >= 1, got {generations}", key="--generations")
         state.base_config = replace(state.base_config, generations=generations)
         state.config = replace(state.config, generations=generations)
+        # control.yaml must agree, or its next edit would bring the old limit back
+        text = control_text(state.config)
+        write_atomic(store.control, text)
+        state.control_text = text
     state.finished = False  # the loop re-checks the limit (control.yaml may have raised it)
     with Evaluator(jobs, backend, scheduler) as evaluator:
         evolution = Evolution(store, state, evaluator, progress=progress)

@@ -22,8 +22,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     evolve.add_argument("--resume", metavar="DIR", help="continue the run in DIR")
     evolve.add_argument("--seed", type=int, help="override the config's seed")
     evolve.add_argument("--generations", type=int, help="override the generation limit")
-    evolve.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
-                        help="parallel workers (default: one per CPU; results do not depend on it)")
+    evolve.add_argument(
+        "--jobs",
+        type=int,
+        default=os.cpu_count() or 1,
+        help="parallel workers (default: one per CPU; results do not depend on it)",
+    )
     evolve.add_argument(
         "--backend",
         choices=BACKENDS,

@@ -198,7 +198,7 @@ def test_broken_control_yaml_is_reported_and_ignored(tmp_path):
     out = tmp_path / "run"
     evolve(config(tmp_path, generations=2), out)
     (out / "control.yaml").write_text("generations: 3\nworld: hexapod\n")
-    state = resume(out, generations=3)
+    state = resume(out)
     assert "cannot be changed during a run" in (out / "events.log").read_text()
     assert state.config.world == "none"
 
@@ -353,3 +353,10 @@ def test_ctrl_c_stops_cleanly_with_checkpoint_and_exit_0(tmp_path):
     done = len(log_without_seconds(out))
     state = resume(out, generations=done + 1)
     assert state.generation == done
+
+
+def test_resume_with_new_limit_updates_control_yaml(tmp_path):
+    out = tmp_path / "run"
+    evolve(config(tmp_path, generations=2), out)
+    resume(out, generations=3)
+    assert "generations: 3" in (out / "control.yaml").read_text()
