@@ -1,5 +1,5 @@
-"""CLI commands of the analysis package: ``ens3 analyse hysteresis|dynamics|scan``,
-``ens3 plot`` and (registered by ``nets.cli``) ``ens3 net draw``.
+"""CLI commands of the analysis package: ``ens3 analyse`` (hysteresis, dynamics, scan,
+lesion, stimulate), ``ens3 plot`` and, registered by ``nets.cli``, ``ens3 net draw``.
 
 Parsing and printing only; every command is one or two library calls.
 """
@@ -22,7 +22,9 @@ from nets.resolve import resolve_net
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add ``analyse`` (with its sub-commands) and ``plot`` to the ``ens3`` command."""
-    analyse = subparsers.add_parser("analyse", help="hysteresis sweeps and dynamics of a net")
+    analyse = subparsers.add_parser(
+        "analyse", help="hysteresis, dynamics, lesion and stimulation experiments on a net"
+    )
     commands = analyse.add_subparsers(dest="analyse_command", required=True, metavar="COMMAND")
 
     hysteresis = commands.add_parser(
@@ -102,6 +104,51 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     scan.add_argument("--json", action="store_true", help="print one JSON object")
     scan.set_defaults(func=cmd_scan)
 
+    lesion = commands.add_parser(
+        "lesion", help="one simulated trial per single lesion, ranked by effect on fitness"
+    )
+    add_net_argument(lesion)
+    _add_trial_arguments(lesion)
+    lesion.add_argument(
+        "--remove",
+        action="append",
+        default=[],
+        metavar="SYNAPSE_OR_NEURON",
+        help="a lesion to try: SOURCE->TARGET[@DELAY] or NEURON (repeatable)",
+    )
+    lesion.add_argument("--all-synapses", action="store_true", help="try every synapse")
+    lesion.add_argument("--all-neurons", action="store_true", help="try every neuron")
+    lesion.add_argument(
+        "--term",
+        default="forward_distance",
+        help="fitness term to rank by (default forward_distance)",
+    )
+    lesion.add_argument("--out", metavar="CSV", help="write the ranked table here")
+    lesion.set_defaults(func=cmd_lesion)
+
+    stimulate = commands.add_parser(
+        "stimulate", help="a simulated trial with clamped neurons (and lesions) vs intact"
+    )
+    add_net_argument(stimulate)
+    _add_trial_arguments(stimulate)
+    stimulate.add_argument(
+        "--clamp",
+        action="append",
+        default=[],
+        metavar="NEURON=VALUE[@START:END]",
+        help="hold a neuron's output from step START to END (repeatable)",
+    )
+    stimulate.add_argument(
+        "--remove",
+        action="append",
+        default=[],
+        metavar="SYNAPSE_OR_NEURON",
+        help="also lesion SOURCE->TARGET[@DELAY] or NEURON (repeatable)",
+    )
+    stimulate.add_argument("--plot", metavar="PNG", help="traces of the manipulated trial")
+    stimulate.add_argument("--json", action="store_true", help="print one JSON object")
+    stimulate.set_defaults(func=cmd_stimulate)
+
     plot = subparsers.add_parser("plot", help="fitness curves of one or several run directories")
     plot.add_argument("runs", nargs="+", metavar="RUN_DIR", help="run directories (or log.csv)")
     plot.add_argument("--out", required=True, help="output PNG")
@@ -158,6 +205,19 @@ def _add_constant_inputs(parser: argparse.ArgumentParser) -> None:
         default=1e-6,
         help="largest change still counted as a repeat (default 1e-6)",
     )
+
+
+def _add_trial_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--world", default="rail:hind", help="world (default rail:hind)")
+    parser.add_argument("--scenario", default="flat", help="scenario (default flat)")
+    parser.add_argument("--steps", type=int, default=500, help="net steps (default 500)")
+    parser.add_argument("--seed", type=int, default=0, help="trial seed (default 0)")
+
+
+def _trial(args: argparse.Namespace):
+    from analysis.experiments import Trial
+
+    return Trial(world=args.world, scenario=args.scenario, steps=args.steps, seed=args.seed)
 
 
 def _constant_inputs(net: Net, pairs: list[str]) -> dict[str, float]:
@@ -264,6 +324,69 @@ def cmd_scan(args: argparse.Namespace) -> int:
     ):
         shown = "-" if np.isnan(period) else f"{period:.2f}"
         print(f"{value:>10.4g}  {kind:<12}  {shown:>8}  {low:8.4f}  {high:8.4f}")
+    if args.plot:
+        print(f"wrote {args.plot}")
+    return 0
+
+
+def cmd_lesion(args: argparse.Namespace) -> int:
+    from analysis.experiments import (
+        every_neuron,
+        every_synapse,
+        lesion_study,
+        parse_lesion,
+        write_lesion_table,
+    )
+
+    net = resolve_net(args.net, args.param)
+    lesions = [parse_lesion(text) for text in args.remove]
+    lesions += every_synapse(net) if args.all_synapses else []
+    lesions += every_neuron(net) if args.all_neurons else []
+    if not lesions:
+        raise InputError("name lesions with --remove, --all-synapses or --all-neurons")
+    rows = lesion_study(net, _trial(args), lesions, term=args.term)
+    width = max(len(row.lesion.label) for row in rows)
+    print(f"{'lesion':<{width}}  {'intact':>10}  {'lesioned':>10}  {'effect':>10}  ({args.term})")
+    for row in rows:
+        failed = "  failed" if row.failed else ""
+        print(
+            f"{row.lesion.label:<{width}}  {row.intact:10.4f}  {row.lesioned:10.4f}  "
+            f"{row.effect:10.4f}{failed}"
+        )
+    if args.out:
+        write_lesion_table(rows, args.out)
+        print(f"wrote {args.out}")
+    return 0
+
+
+def cmd_stimulate(args: argparse.Namespace) -> int:
+    from analysis.experiments import compare, parse_clamp, parse_lesion
+
+    net = resolve_net(args.net, args.param)
+    clamps = [parse_clamp(text) for text in args.clamp]
+    lesions = [parse_lesion(text) for text in args.remove]
+    if not clamps and not lesions:
+        raise InputError("name at least one --clamp or --remove")
+    result = compare(net, _trial(args), lesions=lesions, clamps=clamps, record=bool(args.plot))
+    if args.plot:
+        from analysis.drawing import plot_traces
+
+        plot_traces(result.manipulated.trace, path=args.plot, title=result.manipulation)
+    intact, changed = result.intact.fitness_terms, result.manipulated.fitness_terms
+    if args.json:
+        print(
+            json.dumps(
+                {"manipulation": result.manipulation, "intact": intact, "manipulated": changed}
+            )
+        )
+        return 0
+    print(f"manipulation: {result.manipulation}")
+    print(f"{'term':<20}  {'intact':>10}  {'manipulated':>11}  {'change':>10}")
+    for key in intact:
+        print(
+            f"{key:<20}  {intact[key]:10.4f}  {changed[key]:11.4f}  "
+            f"{changed[key] - intact[key]:10.4f}"
+        )
     if args.plot:
         print(f"wrote {args.plot}")
     return 0
