@@ -71,7 +71,7 @@ def resume(
 
 def run_status(run_dir: str | Path) -> str:
     """A few lines summarising a run directory."""
-    store, state = RunStore.open(run_dir)
+    store, state = RunStore.open(run_dir, key=None)
     config = state.config
     rows = read_log(store.path)
     lines = [

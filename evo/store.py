@@ -123,15 +123,15 @@ class RunStore:
         write_bytes_atomic(self.setup, pickle.dumps(state))
 
     @classmethod
-    def open(cls, path: str | Path) -> tuple[RunStore, RunState]:
+    def open(cls, path: str | Path, key: str | None = "--resume") -> tuple[RunStore, RunState]:
         """An existing run and its latest state; InputError if ``path`` is not a run."""
         store = cls(path)
         if not store.path.is_dir():
-            raise InputError("not a run directory (does not exist)", file=path, key="--resume")
+            raise InputError("not a run directory (does not exist)", file=path, key=key)
         source = store.checkpoint if store.checkpoint.exists() else store.setup
         if not source.exists():
             raise InputError(
-                "not a run directory (no setup.pkl or checkpoint.pkl)", file=path, key="--resume"
+                "not a run directory (no setup.pkl or checkpoint.pkl)", file=path, key=key
             )
         try:
             state = pickle.loads(source.read_bytes())
