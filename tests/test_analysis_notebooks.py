@@ -37,9 +37,18 @@ def test_hysteresis_notebook_runs_top_to_bottom_and_draws_figures(builder):
     assert "largest |sweep - closed form|" in text
 
 
-def test_committed_hysteresis_notebook_matches_its_builder_and_keeps_figures(builder):
-    committed = nbformat.read(NOTEBOOKS / "hysteresis.ipynb", as_version=4)
-    fresh = builder.build("hysteresis.ipynb")
+def test_stimulation_notebook_runs_top_to_bottom_and_draws_figures(builder):
+    notebook = builder.execute(builder.build("stimulation.ipynb"))
+    outputs = code_outputs(notebook)
+    assert not [o for o in outputs if o.get("output_type") == "error"]
+    assert len([o for o in outputs if "image/png" in o.get("data", {})]) >= 4
+    assert "foot clamped at 1" in "".join(o.get("text", "") for o in outputs)
+
+
+@pytest.mark.parametrize("name", ["hysteresis.ipynb", "stimulation.ipynb"])
+def test_committed_notebooks_match_their_builder_and_keep_figures(builder, name):
+    committed = nbformat.read(NOTEBOOKS / name, as_version=4)
+    fresh = builder.build(name)
     assert [c.source for c in committed.cells] == [c.source for c in fresh.cells], (
         "run: python analysis/notebooks/build.py --execute"
     )

@@ -210,7 +210,114 @@ for hold in (5, 10, 20, 50, 100):
 ]
 
 
-NOTEBOOKS = {"hysteresis.ipynb": HYSTERESIS}
+STIMULATION = [
+    md(r"""
+# Lesion and stimulation study of a walking leg
+
+The thesis analysed evolved leg controllers by removing synapses (lesion) and by setting
+neuron activities during a trial (stimulation). The repository ships no evolved net, so
+this notebook studies the shipped `stick-insect` seed, a designed swing/stance
+controller for one leg on the rail (`rail:hind`, flat ground): a bistable state neuron
+(12, `swing-state`) switched by the TC angle and by foot contact. Every trial uses the
+same world, scenario and seed, so differences come from the manipulation alone.
+"""),
+    code(r"""
+from IPython.display import Image, display
+
+from analysis._figure import new_figure, png_bytes
+from analysis.drawing import draw_net
+from analysis.experiments import Clamp, Trial, compare, every_synapse, lesion_study
+from analysis.figures import sweep_figure
+from analysis.hysteresis import SweepConfig, sweep
+from nets import seed_net
+
+
+def show(figure):
+    display(Image(png_bytes(figure)))
+
+
+leg = seed_net("stick-insect")
+trial = Trial(world="rail:hind", scenario="flat", steps=200, seed=0)
+show(draw_net(leg))
+"""),
+    md(r"""
+## Which synapses can it not walk without?
+
+One trial per single synapse lesion, ranked by the change in forward distance.
+"""),
+    code(r"""
+rows = lesion_study(leg, trial, every_synapse(leg))
+print(f"intact forward distance: {rows[0].intact:.3f}")
+for row in rows:
+    print(f"  {row.lesion.label:<26} {row.lesioned:8.3f}  change {row.effect:+.3f}")
+
+figure = new_figure(6.0, 3.8)
+ax = figure.add_subplot()
+labels = [row.lesion.label.replace("synapse ", "").replace(" (delay 0)", "") for row in rows]
+ax.barh(labels[::-1], [row.effect for row in rows][::-1], color="#2166ac")
+ax.set_xlabel("change in forward distance")
+ax.grid(alpha=0.3, axis="x")
+show(figure)
+"""),
+    md(r"""
+The leg cannot walk without the state neuron's self-excitation (12 → 12: it slides
+back), without the foot sensor's path to the state neuron (4 → 11 → 12) or without the
+drives from the state neuron to the motors: each of these lesions takes away most of the
+forward distance. The TC angle's path to the state neuron (1 → 8 → 12) matters little
+on flat ground, where touchdown alone times the switch to stance. The copies of the CTr
+and FTi angles (2 → 9, 3 → 10) lead nowhere, so removing them changes nothing.
+
+## What clamping the foot sensor does
+
+From step 100 on, the foot sensor is held at 0 (the leg never feels the ground) or at 1
+(it always does).
+"""),
+    code(r"""
+k_state = leg.index_of("swing-state")
+figure = new_figure(7.0, 3.5)
+ax = figure.add_subplot()
+for value, colour in ((0.0, "#1b9e77"), (1.0, "#d95f02")):
+    result = compare(leg, trial, clamps=[Clamp(neuron="foot", value=value, start=100)])
+    print(
+        f"foot clamped at {value:g} from step 100: forward distance "
+        f"{result.intact.forward_distance:.3f} -> {result.manipulated.forward_distance:.3f}"
+    )
+    ax.plot(
+        result.manipulated.trace.neurons[:, k_state],
+        color=colour,
+        label=f"foot clamped at {value:g}",
+    )
+ax.plot(result.intact.trace.neurons[:, k_state], color="black", lw=0.8, label="intact")
+ax.axvline(100, color="grey", ls=":")
+ax.set_xlabel("step")
+ax.set_ylabel("swing-state output")
+ax.legend(fontsize="small")
+show(figure)
+"""),
+    md(r"""
+Either way the swing/stance rhythm loses its sensory timing and the leg covers about
+half the ground. The state neuron is a hysteresis inside the controller; sweeping the TC
+angle input with the foot held (0: in the air, 0.5: contact) shows its switching points
+and how contact moves them from the anterior (-1) to the posterior (+1) end of the TC
+range (the figure shows the sweep with contact).
+"""),
+    code(r"""
+for foot in (0.0, 0.5):
+    result = sweep(
+        leg,
+        input="TC-angle",
+        outputs=["swing-state"],
+        settings={"foot": foot},
+        config=SweepConfig(lo=-1.0, hi=1.0, points=101, hold=40),
+    )
+    loop = result.loop()
+    print(f"foot = {foot}: switch up {loop.switch_up:.2f}, switch down {loop.switch_down:.2f}")
+show(sweep_figure(result, size=(5.5, 3.5)))
+"""),
+]
+
+
+NOTEBOOKS = {"hysteresis.ipynb": HYSTERESIS, "stimulation.ipynb": STIMULATION}
 
 
 def build(name: str):
