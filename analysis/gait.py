@@ -54,6 +54,28 @@ class GaitReport:
         }
 
 
+def _runs(values: np.ndarray) -> list[tuple[int, int, bool]]:
+    """(start, stop, value) of each run of equal values."""
+    edges = np.flatnonzero(np.diff(values.astype(int))) + 1
+    bounds = np.r_[0, edges, len(values)]
+    return [(int(a), int(b), bool(values[a])) for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
+
+
+def debounce(contact: np.ndarray, min_steps: int = 2) -> np.ndarray:
+    """Contacts without flicker: swing gaps, then stance blips, shorter than ``min_steps``
+    samples are dropped (a foot jittering on the ground is not stepping; a foot brushing
+    the ground in swing does not stand on it)."""
+    cleaned = np.asarray(contact, dtype=bool).copy()
+    if min_steps <= 1 or cleaned.size == 0:
+        return cleaned
+    for value in (False, True):
+        for start, stop, run_value in _runs(cleaned):
+            inner = start > 0 and stop < len(cleaned)
+            if run_value == value and stop - start < min_steps and inner:
+                cleaned[start:stop] = not value
+    return cleaned
+
+
 def touchdowns(contact: np.ndarray) -> np.ndarray:
     """Indices where a leg goes from swing (False) to stance (True)."""
     contact = np.asarray(contact, dtype=bool)
@@ -98,9 +120,19 @@ def coordination_index(phase: dict[str, float], ideal: dict[str, float]) -> floa
     return float(1.0 - 4.0 * np.mean(deviations))
 
 
-def analyse_gait(contacts: np.ndarray, legs: Sequence[str], dt: float) -> GaitReport:
-    """Gait statistics from a steps x legs boolean contact array sampled every ``dt`` s."""
+def analyse_gait(
+    contacts: np.ndarray, legs: Sequence[str], dt: float, *, min_phase: float = 0.25
+) -> GaitReport:
+    """Gait statistics from a steps x legs boolean contact array sampled every ``dt`` s.
+
+    Swing or stance phases shorter than ``min_phase`` seconds are flicker (a foot jittering
+    under motor noise) and are removed first, see :func:`debounce`."""
     contacts = np.asarray(contacts, dtype=bool)
+    min_phase_steps = int(np.ceil(min_phase / dt - 1e-9)) if dt > 0 else 1
+    if contacts.ndim == 2 and contacts.size:
+        contacts = np.column_stack(
+            [debounce(contacts[:, k], min_phase_steps) for k in range(contacts.shape[1])]
+        )
     legs = tuple(legs)
     duration = len(contacts) * dt
     frequency, duty = {}, {}

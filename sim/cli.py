@@ -38,6 +38,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     replay.add_argument("--gif", metavar="GIF", help="render frames headless into a GIF")
     replay.add_argument("--gui", action="store_true", help="show the pybullet window")
     replay.add_argument("--json", action="store_true", help="print one JSON object")
+    replay.add_argument("--gait", metavar="PNG", help="write a footfall diagram here")
+    replay.add_argument("--plot", metavar="PNG", help="plot every sensor, motor and neuron")
     replay.set_defaults(func=cmd_replay)
 
 
@@ -74,19 +76,54 @@ def cmd_replay(args: argparse.Namespace) -> int:
         args.seed,
         warmup=args.warmup,
         noise=args.noise,
-        record=bool(args.trace),
+        record=True,
         on_step=on_step,
     )
+    gait = _gait(result, args.gait)
     if args.trace:
         result.trace.write_csv(args.trace)
+    if args.plot:
+        from analysis.drawing import plot_traces
+
+        plot_traces(result.trace, path=args.plot, title=f"{args.net} on {args.scenario}")
     if recorder is not None:
         recorder.save(args.gif, result.net_dt * recorder.every)
     world.close()
     if args.json:
-        print(json.dumps(result.as_dict()))
+        print(json.dumps({**result.as_dict(), "gait": gait.as_dict()}))
         return 0
     _print_result(result, args)
+    _print_gait(gait)
+    for path in (args.trace, args.gif, args.gait, args.plot):
+        if path:
+            print(f"wrote {path}")
     return 0
+
+
+def _gait(result, footfall_png: str | None):
+    """Gait statistics of the counted steps (after the warm-up); optionally the diagram."""
+    from analysis.gait import analyse_gait, plot_footfall
+
+    trace = result.trace
+    contacts = trace.foot_contacts[min(result.warmup, len(trace.time)) :]
+    gait = analyse_gait(contacts, trace.leg_labels, result.net_dt)
+    if footfall_png:
+        title = f"footfall, {result.world} on {result.scenario.name}"
+        plot_footfall(contacts, trace.leg_labels, result.net_dt, footfall_png, title=title)
+    return gait
+
+
+def _print_gait(gait) -> None:
+    def fmt(value):
+        return "n/a" if value is None else f"{value:.2f}"
+
+    steps = ", ".join(f"{leg} {f:.2f}" for leg, f in gait.step_frequency.items())
+    duty = ", ".join(f"{leg} {d:.2f}" for leg, d in gait.duty_factor.items())
+    print(f"  step frequency /s    {steps}")
+    print(f"  duty factor          {duty}")
+    if len(gait.legs) > 1:
+        print(f"  tripod index         {fmt(gait.tripod_index)}")
+        print(f"  wave index           {fmt(gait.wave_index)}")
 
 
 def _realtime(world, recorder):
@@ -110,7 +147,3 @@ def _print_result(result, args: argparse.Namespace) -> None:
         print(f"  {key:<20} {value:.6g}")
     contacts = ", ".join(f"{leg} {frac:.2f}" for leg, frac in result.foot_contact_fraction.items())
     print(f"  foot contact         {contacts}")
-    if args.trace:
-        print(f"wrote {args.trace}")
-    if args.gif:
-        print(f"wrote {args.gif}")

@@ -61,3 +61,13 @@ def test_footfall_diagram_is_written(tmp_path):
     image = imread(path)
     assert image.shape[1] == 800 and image.shape[0] > 200
     assert image[..., :3].min() < 0.1  # there are black stance bars
+
+
+def test_flicker_of_a_standing_foot_is_not_stepping():
+    standing = np.ones((200, 6), dtype=bool)
+    standing[5::20] = False  # one-sample dropouts ...
+    standing[12::20] = False  # ... and two-sample ones (0.2 s at 10 Hz)
+    standing[13::20] = False
+    report = analyse_gait(standing, LEGS, dt=0.1)
+    assert all(f == 0.0 for f in report.step_frequency.values())
+    assert all(d == 1.0 for d in report.duty_factor.values())
