@@ -4,7 +4,7 @@
 
 1. One generation's trials (the config's population, scenarios and trials) evaluated
    with 1 worker and with 2 loky workers, after a warm-up generation so every worker
-   has built its world: trials per second side by side, and the speedup.
+   has built its world: trials per second (best of three) side by side, and the speedup.
 2. A short real run with 2 workers: the share of each generation's wall time spent
    outside evaluation (selection, variation, logs, best nets, checkpoint, plot).
 
@@ -50,11 +50,13 @@ def generation_jobs(config, population, generation: int) -> list[TrialJob]:
 def trials_per_second(jobs: int, config, population) -> tuple[float, int]:
     with Evaluator(jobs=jobs) as evaluator:
         list(evaluator.run(generation_jobs(config, population, 0)))  # worlds built here
-        work = generation_jobs(config, population, 1)
-        started = time.perf_counter()
-        reports = list(evaluator.run(work))
-        seconds = time.perf_counter() - started
-    return len(reports) / seconds, len(reports)
+        best = float("inf")
+        for generation in (1, 2, 3):  # best of three: the machine may be shared
+            work = generation_jobs(config, population, generation)
+            started = time.perf_counter()
+            reports = list(evaluator.run(work))
+            best = min(best, time.perf_counter() - started)
+    return len(reports) / best, len(reports)
 
 
 def overhead_share(config_path: Path, generations: int) -> tuple[float, float, float]:
