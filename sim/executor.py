@@ -199,6 +199,8 @@ def _loop(
     body, velocities, torques = world.body_position, world.joint_velocities, world.joint_torques
     angles, contacts, feet_z = world.joint_angles, world.foot_contacts, world.feet_z
     power = np.zeros(n_joints)
+    square = np.zeros(n_joints)
+    second = np.zeros(n_joints)
     angle_sum = np.zeros(n_joints)
     angle_sq = np.zeros(n_joints)
     contact_steps = np.zeros(len(world.legs))
@@ -229,13 +231,20 @@ def _loop(
             start_x = body[0]
             before, previous = previous, motors
             continue
+        # in-place numpy: at 3-18 joints each call costs more than its arithmetic
         np.multiply(torques, velocities, out=power)
-        result.energy += float(np.abs(power).sum())
+        np.abs(power, out=power)
+        result.energy += power.sum()
         angle_sum += angles
-        angle_sq += angles * angles
+        np.multiply(angles, angles, out=square)
+        angle_sq += square
         contact_steps += contacts
         height_sum += body[2]
-        jerk_sum += float(np.abs(motors - 2.0 * previous + before).sum())
+        np.multiply(previous, 2.0, out=second)
+        np.subtract(motors, second, out=second)
+        second += before
+        np.abs(second, out=second)
+        jerk_sum += second.sum()
         before, previous = previous, motors
     result.steps_run = t + 1
     counted = max(1, result.steps_run - warmup)
@@ -265,7 +274,7 @@ def _finish(
     jerk_sum: float,
     height_sum: float,
 ) -> None:
-    result.energy *= result.net_dt
+    result.energy = float(result.energy) * result.net_dt
     result.forward_distance = float(world.body_position[0] - start_x)
     result.mean_speed = result.forward_distance / (counted * result.net_dt)
     span = world.joint_high - world.joint_low
@@ -273,7 +282,7 @@ def _finish(
     variance = np.maximum(angle_sq / counted - mean * mean, 0.0)
     # std of the angle mapped to [-1, 1] is 2 std / span; halved so full swings give ~1
     result.oscillation = float(np.mean(np.sqrt(variance) * 2.0 / span))
-    result.jerk = jerk_sum / (counted * world.n_motors)
+    result.jerk = float(jerk_sum) / (counted * world.n_motors)
     result.smooth_oscillation = result.oscillation / (1.0 + 10.0 * result.jerk)
     result.body_height = height_sum / counted
     result.stuck = abs(result.forward_distance) < STUCK_DISTANCE

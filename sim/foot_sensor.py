@@ -71,25 +71,42 @@ class FootSensors:
         self._local = np.column_stack([self.centre, self.directions.T * self.length])
         self._count = n_feet * self.n_rays
 
-    def read(self, positions: np.ndarray, rotations: np.ndarray, out: np.ndarray) -> None:
+    def read(
+        self,
+        positions: np.ndarray,
+        rotations: np.ndarray,
+        out: np.ndarray,
+        top: float = float("inf"),
+    ) -> None:
         """Fill ``out`` with each foot's reading from tibia link frames: positions (n, 3)
-        and rotation matrices (n, 3, 3). Few numpy calls: at 1-6 feet each costs more
-        than the arithmetic."""
+        and rotation matrices (n, 3, 3). ``top`` is the highest terrain point: a foot whose
+        cap centre is more than the ray length above it reads 0 without casting (the same
+        reading the rays would give, for a fraction of the cost: rays are most of the
+        executor's overhead). Few numpy calls: at 1-6 feet each costs more than the
+        arithmetic."""
         rays = self.n_rays
         world = rotations @ self._local  # (n, 3, 1 + rays): centre offset and rays in world
         centres = positions + world[:, :, 0]
+        reach = top + self.length
+        cast = [foot for foot, z in enumerate(centres[:, 2].tolist()) if z <= reach]
+        out[:] = 0.0
+        if not cast:
+            return
+        if len(cast) < self.n_feet:
+            world, centres = world[cast], centres[cast]
         ends = (world[:, :, 1:] + centres[:, :, None]).transpose(0, 2, 1).reshape(-1, 3)
         starts = [centre for centre in centres.tolist() for _ in range(rays)]
         hits = p.rayTestBatch(
             starts,
             ends.tolist(),
             collisionFilterMask=TERRAIN_GROUP,
+            numThreads=1,  # 0 (all threads) measured slower at 42 rays: 46 vs 39 us
             physicsClientId=self.client,
         )
         # Closeness falls with the hit fraction (a miss reports 1.0, i.e. closeness 0), so
         # the nearest ray of each foot gives its reading.
+        fractions = [hit[2] for hit in hits]
         scale, full = self.length / self.range, self.full
-        for foot in range(self.n_feet):
-            nearest = min(hit[2] for hit in hits[foot * rays : (foot + 1) * rays])
-            closeness = (1.0 - nearest) * scale
+        for k, foot in enumerate(cast):
+            closeness = (1.0 - min(fractions[k * rays : (k + 1) * rays])) * scale
             out[foot] = full * (closeness if closeness < 1.0 else 1.0)

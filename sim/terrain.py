@@ -33,6 +33,9 @@ class Terrain:
     shapes: list[int] = field(default_factory=list)
     profile: list[tuple[float, float, float]] = field(default_factory=list)
     """(x start, x end, level) of the ground, in world x."""
+    top: float = 0.0
+    """Height of the highest terrain point (ground level, box top or height-field peak):
+    the foot sensors need not cast rays from feet well above it."""
 
     def level_at(self, x: float) -> float:
         for start, end, level in self.profile:
@@ -84,6 +87,7 @@ def build_terrain(client: int, scenario: ResolvedScenario, origin_x: float) -> T
     terrain = Terrain(client=client, scenario=scenario, origin_x=origin_x)
     terrain.profile = ground_profile(scenario, origin_x)
     floor = terrain.lowest
+    terrain.top = max(level for _, _, level in terrain.profile)
     plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=client)
     terrain.shapes.append(plane)
     _add_static(terrain, plane, (0.0, 0.0, floor))
@@ -142,6 +146,7 @@ def _add_box(
     half = [length / 2, width / 2, height / 2]
     shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=terrain.client)
     terrain.shapes.append(shape)
+    terrain.top = max(terrain.top, bottom + height)
     _add_static(terrain, shape, (x, y, bottom + height / 2))
 
 
@@ -164,4 +169,5 @@ def _add_rough(terrain: Terrain, feature: ResolvedFeature, x0: float) -> None:
     terrain.shapes.append(shape)
     # pybullet centres a height field between its lowest and highest value.
     centre_z = terrain.level_at(x0) + 0.5 * (heights.min() + heights.max())
+    terrain.top = max(terrain.top, terrain.level_at(x0) + float(heights.max()))
     _add_static(terrain, shape, (x0 + 0.5 * (rows - 1) * cell, 0.0, centre_z))

@@ -117,6 +117,7 @@ class World:
         self.joint_high = np.array([r[1] for r in ranges])
         self._half_span = 0.5 * (self.joint_high - self.joint_low)
         self._centre = 0.5 * (self.joint_high + self.joint_low)
+        self._mapped = np.zeros(n_joints)
         self.sensor_labels = self._labels(LEG_SENSORS)
         self.motor_labels = self._labels(LEG_MOTORS)
         self.n_sensors = len(self.sensor_labels)
@@ -139,6 +140,7 @@ class World:
         self._sensors = np.zeros(self.n_sensors)
         self._noise_buf = np.zeros(max(self.n_sensors, self.n_motors))
         self.motor_command = np.zeros(self.n_motors)
+        self._sent_targets: list[float] = [float("nan")] * self.n_motors
         self._rng = np.random.default_rng(0)
         self.start_x = max(foot_point(morph, s, mid_posture(morph, s))[0] for s in legs)
         self._setup_engine()
@@ -211,6 +213,7 @@ class World:
         )
         self._configure_robot()
         self.motor_command[:] = 0.0
+        self._sent_targets = [float("nan")] * self.n_motors  # a new body has no targets yet
         self._send_targets(np.zeros(self.n_motors))
         self._read_state()
 
@@ -232,7 +235,10 @@ class World:
     def sense(self) -> np.ndarray:
         """Sensor vector: angles mapped to [-1, 1] and foot readings, plus noise."""
         s = self._sensors
-        s[self._angle_slots] = (self.joint_angles - self._centre) / self._half_span
+        mapped = self._mapped
+        np.subtract(self.joint_angles, self._centre, out=mapped)
+        mapped /= self._half_span
+        s[self._angle_slots] = mapped
         s[self._foot_slots] = self.foot_readings
         if self.noise > 0:
             buf = self._noise_buf[: self.n_sensors]
@@ -256,14 +262,20 @@ class World:
 
         (``changeDynamics(maxJointVelocity=...)`` is no substitute: it clamps every
         coordinate of the body inside the solver and kicked the rail carriage to 0.8 ul/s.)
+        A joint whose target equals the one it already has (a saturated motor, a constant
+        output) is skipped: the servo keeps no other state, so the physics is the same.
         """
-        targets = self._centre + command * self._half_span
+        targets = (self._centre + command * self._half_span).tolist()
         robot = self.robot
         assert robot is not None
         body, client, servo = robot.body_id, self.client, self.morph.servo
         control = p.setJointMotorControl2
         mode = p.POSITION_CONTROL
-        for joint, target in zip(robot.leg_joints, targets.tolist(), strict=True):
+        sent = self._sent_targets
+        for k, (joint, target) in enumerate(zip(robot.leg_joints, targets, strict=True)):
+            if target == sent[k]:
+                continue
+            sent[k] = target
             control(
                 body,
                 joint,
@@ -294,19 +306,20 @@ class World:
     def _read_legs(self, states: list) -> None:
         robot = self.robot
         assert robot is not None
-        for i, state in enumerate(states):
-            self.joint_angles[i] = state[0]
-            self.joint_velocities[i] = state[1]
-            self.joint_torques[i] = state[3]
+        angles, velocities, _, torques = zip(*states, strict=True)
+        self.joint_angles[:] = angles
+        self.joint_velocities[:] = velocities
+        self.joint_torques[:] = torques
         c = self.client
         links = p.getLinkStates(robot.body_id, robot.feet, physicsClientId=c)
         matrix = p.getMatrixFromQuaternion
-        rotations = self._foot_rot
-        for i, link in enumerate(links):
-            self._foot_pos[i] = link[4]
-            rotations[i] = matrix(link[5])
+        self._foot_pos[:] = [link[4] for link in links]
+        self._foot_rot[:] = [matrix(link[5]) for link in links]
         self.feet_z[:] = self._foot_pos[:, 2]
-        self.feet_sensors.read(self._foot_pos, self._foot_rot.reshape(-1, 3, 3), self.foot_readings)
+        assert self.terrain is not None
+        self.feet_sensors.read(
+            self._foot_pos, self._foot_rot.reshape(-1, 3, 3), self.foot_readings, self.terrain.top
+        )
         contacts = self.foot_contacts
         contacts[:] = False
         feet = robot.feet

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from nets.interface import HEXAPOD_LEGS
+from scenarios import load_scenario
 from sim import make_world
 from sim.patterns import hold, leg_step, tripod
 
@@ -79,3 +80,15 @@ def test_hexapod_open_loop_tripod_moves_forward(hexapod):
     distance, states = drive(hexapod, lambda t: tripod(t / PERIOD, HEXAPOD_LEGS), 140)
     assert distance > 0.03
     assert states[-1][0][2] > 0.5 * hexapod.start_height  # still upright
+
+
+def test_foot_sensor_skipping_high_feet_reads_the_same_as_casting_every_ray(hexapod):
+    """The executor skips rays of feet far above the terrain; the readings must not change."""
+    hexapod.reset(load_scenario("rough"))
+    for t in range(2 * PERIOD):
+        hexapod.act(tripod(t / PERIOD, HEXAPOD_LEGS))
+        hexapod.step(10)
+        rotations = hexapod._foot_rot.reshape(-1, 3, 3)
+        every = np.zeros(6)
+        hexapod.feet_sensors.read(hexapod.foot_positions, rotations, every, float("inf"))
+        assert np.array_equal(every, hexapod.foot_readings)
