@@ -8,6 +8,7 @@ A notebook does what ``ens3 evolve`` does with::
 
 from __future__ import annotations
 
+import shutil
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -30,9 +31,16 @@ def evolve(
     backend: str = "loky",
     scheduler: str | None = None,
     progress: bool = False,
+    overwrite: bool = False,
 ) -> RunState:
-    """Validate the config, create the run directory ``out`` and run it."""
+    """Validate the config, create the run directory ``out`` and run it.
+
+    ``overwrite`` first deletes ``out`` if it holds an earlier run (a directory with
+    ``setup.pkl``); a directory with anything else in it is never deleted.
+    """
     prepared = prepare(config_path, overrides)
+    if overwrite and (Path(out) / "setup.pkl").is_file():
+        shutil.rmtree(out)
     RunStore.check_new(out)
     with Evaluator(jobs, backend, scheduler) as evaluator:
         store, state = start_run(prepared, out)

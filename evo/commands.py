@@ -20,6 +20,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     evolve.add_argument("config", nargs="?", help="run config (YAML)")
     evolve.add_argument("--out", help="run directory to create (default runs/<config name>)")
     evolve.add_argument("--resume", metavar="DIR", help="continue the run in DIR")
+    evolve.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="replace --out if it holds an earlier run (never other files)",
+    )
     evolve.add_argument("--seed", type=int, help="override the config's seed")
     evolve.add_argument("--generations", type=int, help="override the generation limit")
     evolve.add_argument(
@@ -86,7 +91,7 @@ def evolve_command(args: argparse.Namespace) -> int:
             if v is not None
         }
         out = args.out or str(Path("runs") / Path(args.config).stem)
-        state = evolve(args.config, out, overrides=overrides, **parallel)
+        state = evolve(args.config, out, overrides=overrides, overwrite=args.overwrite, **parallel)
     best = state.log_rows[-1] if state.log_rows else None
     if best:
         print(

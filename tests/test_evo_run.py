@@ -360,3 +360,18 @@ def test_resume_with_new_limit_updates_control_yaml(tmp_path):
     evolve(config(tmp_path, generations=2), out)
     resume(out, generations=3)
     assert "generations: 3" in (out / "control.yaml").read_text()
+
+
+def test_overwrite_replaces_an_earlier_run_but_never_other_directories(tmp_path):
+    from nets.errors import InputError
+
+    out = tmp_path / "run"
+    evolve(config(tmp_path, generations=1), out)
+    state = evolve(config(tmp_path, generations=2), out, overwrite=True)
+    assert state.generation == 1 and len(log_without_seconds(out)) == 2
+    other = tmp_path / "other"
+    other.mkdir()
+    (other / "notes.txt").write_text("mine")
+    with pytest.raises(InputError, match="already exists"):
+        evolve(config(tmp_path, generations=1), other, overwrite=True)
+    assert (other / "notes.txt").exists()
