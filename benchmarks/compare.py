@@ -1,0 +1,390 @@
+"""ENS3 vs NEAT (neat-python) vs CMA-ES (pycma) on the same walking tasks and budget.
+
+    python benchmarks/compare.py --budget 1500 --seeds 5 --jobs 1 [--tasks rail:hind hexapod]
+    python benchmarks/compare.py --budget rail:hind=1500 hexapod=200 --seeds 5
+
+Every method is scored by one fitness function (``benchmarks/peers/common.py``) on the
+project's evaluator: same scenarios, steps, noise and trial seeds; the budget counts
+trials (a net scored on two scenarios costs two). Per task and method it writes, to
+``--out`` (default benchmarks/results):
+
+* ``compare.json``  every run: settings, best fitness against trials used, net size, time;
+* ``compare.png``   best fitness so far against trials used: median and quartiles over seeds;
+* ``compare.md``    the table, the command that made it, and whether ENS3 met the goal
+  (at least the best peer's median fitness, with a smaller net than NEAT's). Text
+  below the ``NOTES_MARKER`` line in an existing compare.md is kept.
+
+``--resume`` reuses the runs of an existing compare.json that match (task, method,
+seed, budget), so an interrupted benchmark continues where it stopped.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import math
+import shlex
+import sys
+import time
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+import numpy as np  # noqa: E402
+
+from benchmarks.peers.common import TASKS, Evaluation, RunResult  # noqa: E402
+
+METHODS = ("ens3", "neat", "cma")
+PEER_PACKAGES = {"neat": "neat-python", "cma": "cma"}
+"""Import name -> distribution name of the optional peers."""
+NOTES_MARKER = "<!-- notes: text below this line is kept when the table is regenerated -->"
+GRID_POINTS = 50
+
+
+def missing_peers() -> list[str]:
+    """Distribution names of the peer libraries that are not installed."""
+    return [
+        dist for module, dist in PEER_PACKAGES.items() if importlib.util.find_spec(module) is None
+    ]
+
+
+def parse_budgets(items: list[str], tasks: list[str]) -> dict[str, int]:
+    """``['1500']`` -> every task 1500; ``['rail:hind=1500', 'hexapod=200']`` -> per task."""
+    budgets: dict[str, int] = {}
+    default: int | None = None
+    for item in items:
+        name, _, value = item.rpartition("=")
+        try:
+            number = int(value)
+        except ValueError:
+            raise SystemExit(f"compare: --budget {item!r}: expected N or TASK=N") from None
+        if number < 1:
+            raise SystemExit(f"compare: --budget {item!r}: expected at least 1 trial")
+        if name:
+            budgets[name] = number
+        else:
+            default = number
+    for task in tasks:
+        if task not in budgets:
+            if default is None:
+                raise SystemExit(f"compare: no --budget for task {task!r}")
+            budgets[task] = default
+    return {task: budgets[task] for task in tasks}
+
+
+def make_method(name: str, args: argparse.Namespace) -> Any:
+    """The adapter of a method, with the command line's settings."""
+    if name == "ens3":
+        from benchmarks.peers.ens3_adapter import Ens3Method, Ens3Settings
+
+        return Ens3Method(Ens3Settings(population_size=args.population))
+    if name == "neat":
+        from benchmarks.peers.neat_adapter import NeatMethod, NeatSettings
+
+        return NeatMethod(NeatSettings(pop_size=args.population))
+    from benchmarks.peers.cma_adapter import CmaMethod, CmaSettings
+
+    return CmaMethod(CmaSettings(hidden=args.cma_hidden))
+
+
+# ---- results file ----------------------------------------------------------------------
+def result_to_dict(result: RunResult) -> dict[str, Any]:
+    data = asdict(result)
+    data["evaluations"] = [
+        [e.trials_used, e.fitness, e.hidden, e.synapses] for e in result.evaluations
+    ]
+    return data
+
+
+def result_from_dict(data: dict[str, Any]) -> RunResult:
+    evaluations = tuple(Evaluation(*row) for row in data["evaluations"])
+    return RunResult(**{**data, "evaluations": evaluations})
+
+
+def load_results(path: Path) -> list[RunResult]:
+    if not path.exists():
+        return []
+    return [result_from_dict(d) for d in json.loads(path.read_text(encoding="utf-8"))["runs"]]
+
+
+def save_results(path: Path, results: list[RunResult], command: str) -> None:
+    data = {"command": command, "runs": [result_to_dict(r) for r in results]}
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(data, indent=None, separators=(",", ":")), encoding="utf-8")
+    tmp.replace(path)
+
+
+# ---- summaries -------------------------------------------------------------------------
+def quartiles(values: list[float]) -> tuple[float, float, float]:
+    finite = [v for v in values if math.isfinite(v)]
+    if not finite:
+        return (math.nan, math.nan, math.nan)
+    q1, median, q3 = np.percentile(finite, [25, 50, 75])
+    return float(median), float(q1), float(q3)
+
+
+def curves(runs: list[RunResult], budget: int) -> tuple[np.ndarray, np.ndarray]:
+    """(grid of trials, best-so-far per run on it: runs x grid)."""
+    grid = np.unique(np.linspace(0, budget, GRID_POINTS + 1).astype(int))[1:]
+    return grid, np.array([r.best_so_far(list(grid)) for r in runs])
+
+
+def fmt(value: float, digits: int = 3) -> str:
+    return "-" if not math.isfinite(value) else f"{value:.{digits}f}"
+
+
+def method_rows(task: str, runs: list[RunResult], budget: int) -> list[dict[str, Any]]:
+    """One summary per method: fitness quartiles at the budget and on the way, size, time."""
+    rows = []
+    for method in METHODS:
+        mine = [r for r in runs if r.method == method]
+        if not mine:
+            continue
+        at = {}
+        for share in (0.25, 0.5):
+            point = max(1, int(budget * share))
+            at[share] = quartiles([r.best_so_far([point])[0] for r in mine])
+        rows.append(
+            {
+                "method": method,
+                "seeds": len(mine),
+                "best": quartiles([r.best_fitness for r in mine]),
+                "retest": quartiles([r.retest_fitness for r in mine]),
+                "quarter": at[0.25],
+                "half": at[0.5],
+                "hidden": quartiles([float(r.hidden) for r in mine]),
+                "synapses": quartiles([float(r.synapses) for r in mine]),
+                "seconds": quartiles([r.seconds for r in mine]),
+                "trials": max(r.trials_used for r in mine),
+            }
+        )
+    return rows
+
+
+def verdict(rows: list[dict[str, Any]]) -> str:
+    """Whether ENS3 met the issue's goal on a task, in one sentence."""
+    by = {row["method"]: row for row in rows}
+    if "ens3" not in by or len(by) < 2:
+        return "Goal not assessed (ENS3 and at least one peer are needed)."
+    ens3 = by["ens3"]["best"][0]
+    peers = {m: row["best"][0] for m, row in by.items() if m != "ens3"}
+    best_peer = max(peers, key=lambda m: peers[m] if math.isfinite(peers[m]) else -math.inf)
+    fit_ok = ens3 >= peers[best_peer]
+    parts = [
+        f"fitness: ENS3 median {fmt(ens3)} vs best peer ({best_peer}) {fmt(peers[best_peer])}"
+        f" -> {'met' if fit_ok else 'NOT met'}"
+    ]
+    size_ok = True
+    if "neat" in by:
+        ens3_size = by["ens3"]["hidden"][0] + by["ens3"]["synapses"][0]
+        neat_size = by["neat"]["hidden"][0] + by["neat"]["synapses"][0]
+        size_ok = ens3_size < neat_size
+        parts.append(
+            f"size: ENS3 median {fmt(ens3_size, 1)} neurons+synapses vs NEAT {fmt(neat_size, 1)}"
+            f" -> {'met' if size_ok else 'NOT met'}"
+        )
+    goal = "**Goal met.**" if fit_ok and size_ok else "**Goal not met.**"
+    return f"{goal} " + "; ".join(parts) + "."
+
+
+def quart(q: tuple[float, float, float], digits: int = 3) -> str:
+    median, q1, q3 = q
+    return f"{fmt(median, digits)} [{fmt(q1, digits)}, {fmt(q3, digits)}]"
+
+
+def markdown(
+    results: list[RunResult], budgets: dict[str, int], commands: list[str], plot: str
+) -> str:
+    lines = [
+        "# ENS3 vs NEAT vs CMA-ES",
+        "",
+        "Made by (from the repository root):",
+        "",
+        *[f"    {command}" for command in commands],
+        "",
+        "All methods are scored by the same ens3 evaluator (`evo.evaluate.run_job`): same "
+        "scenarios, steps, noise, trial seeds (`trial_seed(run seed, generation, individual, "
+        "scenario, trial)`) and fitness weights; **one evaluation = one trial**, and every "
+        "trial a method asks for counts against its budget (ENS3 and NEAT re-evaluate their "
+        "survivors every generation, and pay for it). Fitness values are medians "
+        "[first quartile, third quartile] over seeds. *Best* is the best fitness any evaluated "
+        "net reached; *re-test* is that net's mean fitness on 3 held-out trial sets (the same "
+        "for every method, not counted in the budget) - the honest number, since *best* is a "
+        "maximum over noisy evaluations. Net size is that of the best net. ",
+        "",
+        f"![best fitness against trials used]({plot})",
+        "",
+    ]
+    for task_name, budget in budgets.items():
+        runs = [r for r in results if r.task == task_name and r.budget == budget]
+        if not runs:
+            continue
+        task = TASKS[task_name]
+        rows = method_rows(task_name, runs, budget)
+        lines += [
+            f"## {task_name}: {', '.join(task.scenarios)}; budget {budget} trials",
+            "",
+            f"World `{task.world}`, {task.steps} steps after {task.warmup} warm-up, "
+            f"noise {task.noise}, {task.trials} trial per scenario, fitness "
+            + " + ".join(f"{w} x {k}" for k, w in task.weights.items())
+            + ".",
+            "",
+            "| method | seeds | best @ 1/4 budget | best @ 1/2 budget | best @ budget "
+            "| re-test of best | hidden | synapses | wall time (s) |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        ]
+        for row in rows:
+            lines.append(
+                f"| {row['method']} | {row['seeds']} | {quart(row['quarter'])} "
+                f"| {quart(row['half'])} | {quart(row['best'])} | {quart(row['retest'])} "
+                f"| {fmt(row['hidden'][0], 1)} | {fmt(row['synapses'][0], 1)} "
+                f"| {fmt(row['seconds'][0], 0)} |"
+            )
+        lines += ["", verdict(rows), "", "Settings:", ""]
+        for method in METHODS:
+            mine = [r for r in runs if r.method == method]
+            if mine:
+                text = ", ".join(f"{k}={v}" for k, v in mine[0].settings.items())
+                lines.append(f"- {method}: {text}")
+        lines.append("")
+    return "\n".join(lines) + "\n"
+
+
+def plot_curves(results: list[RunResult], budgets: dict[str, int], path: Path) -> None:
+    """Best fitness so far against trials used, median line and quartile band per method."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    tasks = [t for t in budgets if any(r.task == t for r in results)]
+    figure, axes = plt.subplots(1, max(1, len(tasks)), figsize=(4.2 * max(1, len(tasks)), 3.2))
+    axes = np.atleast_1d(axes)
+    for axis, task in zip(axes, tasks, strict=False):
+        for method, color in zip(METHODS, ("tab:red", "tab:blue", "tab:green"), strict=True):
+            runs = [r for r in results if r.task == task and r.method == method]
+            if not runs:
+                continue
+            grid, values = curves(runs, budgets[task])
+            with np.errstate(all="ignore"):
+                import warnings
+
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", RuntimeWarning)
+                    q1, median, q3 = np.nanpercentile(values, [25, 50, 75], axis=0)
+            axis.plot(grid, median, color=color, label=f"{method} (n={len(runs)})")
+            axis.fill_between(grid, q1, q3, color=color, alpha=0.2, linewidth=0)
+        axis.set_title(task, fontsize=10)
+        axis.set_xlabel("trials used")
+        axis.set_ylabel("best fitness so far")
+        axis.grid(alpha=0.3)
+        axis.legend(fontsize=8)
+    figure.tight_layout()
+    figure.savefig(path, dpi=80)
+    plt.close(figure)
+
+
+def write_report(
+    out: Path, results: list[RunResult], budgets: dict[str, int], commands: list[str]
+) -> None:
+    plot = out / "compare.png"
+    plot_curves(results, budgets, plot)
+    table = out / "compare.md"
+    notes = ""
+    if table.exists():
+        old = table.read_text(encoding="utf-8")
+        if NOTES_MARKER in old:
+            notes = old.split(NOTES_MARKER, 1)[1]
+    text = markdown(results, budgets, commands, plot.name) + "\n" + NOTES_MARKER + (notes or "\n")
+    table.write_text(text, encoding="utf-8")
+
+
+def progress_line(result: RunResult, seconds: float) -> str:
+    """One line per finished run, for the log."""
+    return (
+        f"{result.task:10s} {result.method:5s} seed {result.seed}: best {result.best_fitness:.4f}"
+        f" re-test {result.retest_fitness:.4f} size {result.hidden}/{result.synapses}"
+        f" {result.trials_used} trials {seconds:.0f} s"
+    )
+
+
+# ---- command line ----------------------------------------------------------------------
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--budget", nargs="+", required=True, help="trials per run: N or TASK=N")
+    parser.add_argument(
+        "--seeds", type=int, default=5, help="runs per method and task (seeds 1..K)"
+    )
+    parser.add_argument("--jobs", type=int, default=1, help="evaluation workers")
+    parser.add_argument(
+        "--tasks", nargs="+", default=["rail:hind", "hexapod"], choices=sorted(TASKS)
+    )
+    parser.add_argument("--methods", nargs="+", default=list(METHODS), choices=METHODS)
+    parser.add_argument("--population", type=int, default=30, help="ENS3 N and NEAT pop_size")
+    parser.add_argument("--cma-hidden", type=int, default=2, help="hidden neurons of CMA's net")
+    parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results")
+    parser.add_argument("--resume", action="store_true", help="reuse matching runs of compare.json")
+    args = parser.parse_args(argv)
+
+    missing = missing_peers()
+    if missing:
+        print(
+            f"compare: {' and '.join(missing)} not installed; install the peers with\n"
+            "    pip install -e '.[compare]'",
+            file=sys.stderr,
+        )
+        return 2
+    budgets = parse_budgets(args.budget, args.tasks)
+    args.out.mkdir(parents=True, exist_ok=True)
+    command = "python benchmarks/compare.py " + " ".join(
+        shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:])
+    )
+    data_path = args.out / "compare.json"
+    previous = load_results(data_path) if args.resume else []
+    commands = [command]
+    if previous and data_path.exists():
+        earlier = json.loads(data_path.read_text(encoding="utf-8")).get("command")
+        if earlier and earlier != command:
+            commands.insert(0, earlier)
+    results: list[RunResult] = list(previous)
+
+    from benchmarks.peers.common import run_method
+    from evo.evaluate import Evaluator
+
+    with Evaluator(args.jobs) as evaluator:
+        for task_name, budget in budgets.items():
+            for seed in range(1, args.seeds + 1):
+                for method_name in args.methods:
+                    done = [
+                        r
+                        for r in previous
+                        if (r.task, r.method, r.seed, r.budget)
+                        == (task_name, method_name, seed, budget)
+                    ]
+                    if done:
+                        continue
+                    started = time.perf_counter()
+                    result = run_method(
+                        make_method(method_name, args),
+                        TASKS[task_name],
+                        budget=budget,
+                        seed=seed,
+                        evaluator=evaluator,
+                    )
+                    results.append(result)
+                    print(progress_line(result, time.perf_counter() - started), flush=True)
+                    save_results(data_path, results, " && ".join(commands))
+                    write_report(args.out, results, budgets, commands)
+    save_results(data_path, results, " && ".join(commands))
+    write_report(args.out, results, budgets, commands)
+    print(f"wrote {args.out / 'compare.md'}", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

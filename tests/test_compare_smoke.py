@@ -1,0 +1,121 @@
+"""Smoke tests of the peer benchmark (benchmarks/compare.py) on the fast kinematic world."""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+pytest.importorskip("neat")
+pytest.importorskip("cma")
+
+from benchmarks import compare  # noqa: E402
+from benchmarks.peers.cma_adapter import CmaMethod, CmaSettings, FixedNet  # noqa: E402
+from benchmarks.peers.common import TASKS, run_method  # noqa: E402
+from benchmarks.peers.ens3_adapter import Ens3Method  # noqa: E402
+from benchmarks.peers.neat_adapter import (  # noqa: E402
+    NeatMethod,
+    NeatSettings,
+    config_text,
+    genome_to_net,
+    load_neat_config,
+)
+from evo.evaluate import Evaluator, TrialJob, run_job  # noqa: E402
+from nets import compile_net  # noqa: E402
+
+TASK = TASKS["none"]
+BUDGET = 61
+"""Not a multiple of the task's 2 trials per net: the last trial must stay unused."""
+
+
+@pytest.mark.parametrize("method", [Ens3Method(), NeatMethod(), CmaMethod()], ids=str)
+def test_adapter_respects_budget_and_scores_every_net_it_reports(method) -> None:
+    with Evaluator(1) as evaluator:
+        result = run_method(method, TASK, budget=BUDGET, seed=3, evaluator=evaluator)
+    assert result.trials_used <= BUDGET
+    assert result.trials_used == BUDGET - BUDGET % TASK.trials_per_net
+    assert len(result.evaluations) * TASK.trials_per_net == result.trials_used
+    assert [e.trials_used for e in result.evaluations] == list(
+        range(TASK.trials_per_net, result.trials_used + 1, TASK.trials_per_net)
+    )
+    assert all(math.isfinite(e.fitness) for e in result.evaluations)
+    assert result.best_fitness == max(e.fitness for e in result.evaluations)
+    assert math.isfinite(result.retest_fitness)
+
+
+@pytest.mark.parametrize("method", [Ens3Method(), NeatMethod(), CmaMethod()], ids=str)
+def test_adapter_best_net_fits_the_rail_interface_and_runs(method) -> None:
+    from benchmarks.peers.common import Budget, Scorer
+
+    with Evaluator(1) as evaluator:
+        scorer = Scorer(task=TASK, evaluator=evaluator, budget=Budget(40), run_seed=5)
+        method.run(TASK, scorer, np.random.SeedSequence(5))
+    net = scorer.recorder.best_net
+    assert net is not None
+    assert len(net.inputs) == 4 and len(net.outputs) == 3
+    motors = compile_net(net).step(np.zeros(4))
+    assert np.shape(motors) == (3,)
+    report = run_job(TrialJob(0, "none", net, "flat", 0, 30, 5, 0.02, 1))
+    assert report.error is None
+
+
+def test_neat_genome_converts_to_a_net_with_the_same_outputs() -> None:
+    import random
+
+    import neat
+
+    config = load_neat_config(config_text(NeatSettings(node_add_prob=0.6), 4, 3, 1))
+    state = random.getstate()
+    try:
+        population = neat.Population(config, seed=7)  # sets up the innovation tracker
+        genome = next(iter(population.population.values()))
+        for _ in range(25):  # grow hidden nodes and recurrent links
+            genome.mutate(config.genome_config)
+    finally:
+        random.setstate(state)
+    net = genome_to_net(genome, config, "rail:hind")
+    assert net.size[0] > 0
+    reference = neat.nn.RecurrentNetwork.create(genome, config)
+    controller = compile_net(net)
+    controller.reset()
+    rng = np.random.default_rng(0)
+    for _ in range(30):
+        sensors = rng.uniform(-1, 1, 4)
+        expected = reference.activate(list(sensors))
+        np.testing.assert_allclose(controller.step(sensors), expected, atol=1e-12)
+
+
+def test_cma_vector_fills_every_weight_and_bias_of_the_fixed_net() -> None:
+    layout = FixedNet.for_world("rail:hind", hidden=2)
+    # 4 inputs + 3 outputs + 2 hidden project to the 5 non-input neurons, plus 5 biases
+    assert layout.dimension == 9 * 5 + 5
+    vector = np.arange(1, layout.dimension + 1, dtype=float)
+    net = layout.net(vector)
+    assert sorted(s.weight for s in net.synapses) + sorted(
+        n.bias for n in net.neurons if n.role != "input"
+    ) == list(vector)
+    assert CmaMethod(CmaSettings(hidden=1)).settings(TASK)["parameters"] == 8 * 4 + 4
+
+
+def test_compare_without_peers_says_what_to_install_and_exits_2(monkeypatch, capsys) -> None:
+    monkeypatch.setattr(compare, "missing_peers", lambda: ["cma"])
+    assert compare.main(["--budget", "10", "--tasks", "none"]) == 2
+    assert "pip install -e '.[compare]'" in capsys.readouterr().err
+
+
+def test_compare_writes_table_plot_and_curves(tmp_path) -> None:
+    argv = ["--budget", "20", "--seeds", "1", "--tasks", "none", "--out", str(tmp_path)]
+    assert compare.main(argv) == 0
+    table = (tmp_path / "compare.md").read_text(encoding="utf-8")
+    assert "python benchmarks/compare.py --budget 20" in table
+    for method in ("ens3", "neat", "cma"):
+        assert f"| {method} | 1 |" in table
+    assert (tmp_path / "compare.png").stat().st_size > 0
+    runs = compare.load_results(tmp_path / "compare.json")
+    assert {r.method for r in runs} == {"ens3", "neat", "cma"}
