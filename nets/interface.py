@@ -43,12 +43,46 @@ def hexapod_motors() -> tuple[str, ...]:
     return tuple(label for leg in HEXAPOD_LEGS for label in leg_labels(leg, LEG_MOTORS))
 
 
+AMOS_MOTORS = (
+    *(f"T{side}{k}" for side in "RL" for k in (1, 2, 3)),
+    *(f"C{side}{k}" for side in "RL" for k in (1, 2, 3)),
+    *(f"F{side}{k}" for side in "RL" for k in (1, 2, 3)),
+    "BJ",
+)
+"""The AMOS II motor order (1 = front): TC right then left, CTr, FTi, the backbone joint."""
+AMOS_JOINT_TYPE = {"T": "TC", "C": "CTr", "F": "FTi"}
+
+
+def amos_joint(motor: str) -> tuple[str, str] | None:
+    """(leg, joint) of an AMOS motor name ('TR1' -> ('R1', 'TC')); None for 'BJ'."""
+    if motor == "BJ":
+        return None
+    return motor[1:], AMOS_JOINT_TYPE[motor[0]]
+
+
+def amos_sensors() -> tuple[str, ...]:
+    """25 sensors of ``hexapod:amos``: the 19 joint angles in motor order ('TR1-angle' ..
+    'BJ-angle', in [-1, 1] over each motor's range), then the feet R1..L3 ('R1.foot')."""
+    return tuple(f"{m}-angle" for m in AMOS_MOTORS) + tuple(f"{leg}.foot" for leg in HEXAPOD_LEGS)
+
+
+def amos_motors() -> tuple[str, ...]:
+    return AMOS_MOTORS
+
+
+AMOS_MORPHOLOGIES = ("amos",)
+"""Shipped morphologies that use the AMOS layout (their YAML says ``interface: amos``)."""
+
+
 def interface_for(world: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
-    """(sensor labels, motor labels) for a world name such as 'rail:hind' or 'hexapod'."""
-    kind = world.split(":", 1)[0]
+    """(sensor labels, motor labels) for a world name such as 'rail:hind', 'hexapod' or
+    'hexapod:amos' (options after '+', e.g. 'hexapod:amos+vaam', do not change them)."""
+    kind, _, arg = world.split("+", 1)[0].partition(":")
     if kind == "rail":
         return LEG_SENSORS, LEG_MOTORS
     if kind == "hexapod":
+        if arg in AMOS_MORPHOLOGIES:
+            return amos_sensors(), amos_motors()
         return hexapod_sensors(), hexapod_motors()
     from nets.errors import InputError
 

@@ -144,7 +144,7 @@ def run_trial(
     seed: Seed = 0,
     *,
     warmup: int = 20,
-    physics_steps_per_net_step: int = 10,
+    physics_steps_per_net_step: int | None = None,
     noise: float | None = 0.02,
     record: bool = False,
     on_step=None,
@@ -152,6 +152,8 @@ def run_trial(
     """Run one trial and return its fitness terms (and traces if ``record``).
 
     ``world`` may be a name ('rail:hind', 'hexapod'): the process-wide world is reused.
+    ``physics_steps_per_net_step`` None takes the world's (its morphology's control period
+    over the physics step: 10 for the thesis robot, 2 for AMOS).
     ``noise`` None keeps the world's default. ``on_step(world, t)`` is called after each
     net step (rendering frames); leave it None in evolution.
     """
@@ -161,6 +163,8 @@ def run_trial(
         world = shared_world(world)
     compiled = net if isinstance(net, CompiledNet) else compile_net(net)
     check_interface(compiled.net, world)
+    if physics_steps_per_net_step is None:
+        physics_steps_per_net_step = world.physics_steps_per_net_step
     if isinstance(scenario, str):
         scenario = load_scenario(scenario)
     rng = trial_rng(seed)

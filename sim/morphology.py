@@ -61,7 +61,28 @@ class LegType:
     orientation: float
     """Resting yaw of the right leg from the lateral axis, radians, forward negative."""
     ranges: dict[str, tuple[float, float]]
-    """(min, max) angle of each joint TC, CTr, FTi in radians, thesis signs."""
+    """Angles (radians, thesis signs) of each joint TC, CTr, FTi at motor values -1 and +1.
+    Usually (min, max); a reversed pair (from > to) maps the motor against the thesis
+    sign, as AMOS' conventions need (its TC + is forward, the thesis' TC + backward)."""
+    limits: dict[str, tuple[float, float]] | None = None
+    """Hardware (min, max) limits of each joint, radians, enforced as pybullet joint
+    limits; None = no limits beyond the servo targets (the thesis robot)."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class Backbone:
+    """A front body segment on a hinge about the lateral axis (AMOS II's backbone joint).
+
+    The fore legs sit on this segment. Its servo is a motor of its own (the last one).
+    """
+
+    hinge: tuple[float, float, float]
+    """Hinge position in the body frame; the segment reaches forward from it."""
+    mass: float
+    size: tuple[float, float, float]
+    range: tuple[float, float]
+    """Angles (radians) at motor values -1 and +1; up positive."""
+    max_force: float
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -76,6 +97,15 @@ class Morphology:
     servo: Servo
     foot: Foot
     legs: dict[str, LegType]
+    body_centre: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    """Centre of the body box in the body frame (the frame the attach points use)."""
+    backbone: Backbone | None = None
+    control_period: float = 0.1
+    """Seconds per net step (the thesis robot: 10 Hz). The executor runs
+    ``control_period / time_step`` physics steps per net step unless told otherwise."""
+    interface: str = "thesis"
+    """Sensor and motor layout: 'thesis' (leg after leg) or 'amos' (AMOS joint order,
+    see :mod:`nets.interface`)."""
     source: str = ""
 
     @property
@@ -84,8 +114,9 @@ class Morphology:
 
     @property
     def total_mass(self) -> float:
-        """Body plus six legs."""
-        return self.body_mass + 6 * self.leg_mass
+        """Body (with the backbone segment, if any) plus six legs."""
+        front = self.backbone.mass if self.backbone is not None else 0.0
+        return self.body_mass + front + 6 * self.leg_mass
 
 
 def list_morphologies() -> list[str]:
@@ -164,7 +195,19 @@ class _Reader:
         return tuple(float(v) for v in value)
 
 
-_TOP_KEYS = ("name", "description", "body", "segments", "servo", "foot", "legs")
+_TOP_KEYS = (
+    "name",
+    "description",
+    "body",
+    "segments",
+    "servo",
+    "foot",
+    "legs",
+    "backbone",
+    "interface",
+    "control_period",
+)
+INTERFACES = ("thesis", "amos")
 
 
 def parse_morphology(data: Any, file: Path) -> Morphology:
@@ -178,10 +221,23 @@ def parse_morphology(data: Any, file: Path) -> Morphology:
             raise read.error(
                 f"unknown key{hint}; expected one of {', '.join(_TOP_KEYS)}", data, key, str(key)
             )
-    body = read.mapping(data, "body", "body", ("mass", "size"))
+    body = read.mapping(data, "body", "body", ("mass", "size", "centre"))
     size = read.numbers(body, "size", "body.size", 3)
     if min(size) <= 0:
         raise read.error("sizes must be positive", body, "size", "body.size")
+    centre = read.numbers(body, "centre", "body.centre", 3) if "centre" in body else (0, 0, 0)
+    backbone = _backbone(read, data) if "backbone" in data else None
+    interface = str(data.get("interface", "thesis"))
+    if interface not in INTERFACES:
+        raise read.error(
+            f"unknown interface {interface!r}{suggest(interface, INTERFACES)}; "
+            f"expected one of {', '.join(INTERFACES)}",
+            data,
+            "interface",
+            "interface",
+        )
+    if interface == "amos" and backbone is None:
+        raise read.error("the amos interface needs a backbone", data, "interface", "interface")
     segments_data = read.mapping(data, "segments", "segments", SEGMENTS)
     segments = {}
     for name in SEGMENTS:
@@ -207,25 +263,46 @@ def parse_morphology(data: Any, file: Path) -> Morphology:
         servo=servo,
         foot=Foot(**foot_values),
         legs=legs,
+        body_centre=tuple(float(v) for v in centre),  # type: ignore[arg-type]
+        backbone=backbone,
+        interface=interface,
+        control_period=(
+            read.number(data, "control_period", "control_period")
+            if "control_period" in data
+            else 0.1
+        ),
         source=str(file),
+    )
+
+
+def _backbone(read: _Reader, data: dict) -> Backbone:
+    keys = ("hinge", "mass", "size", "range", "max_force")
+    bone = read.mapping(data, "backbone", "backbone", keys)
+    low, high = read.numbers(bone, "range", "backbone.range", 2)
+    return Backbone(
+        hinge=read.numbers(bone, "hinge", "backbone.hinge", 3),  # type: ignore[arg-type]
+        mass=read.number(bone, "mass", "backbone.mass"),
+        size=read.numbers(bone, "size", "backbone.size", 3),  # type: ignore[arg-type]
+        range=(math.radians(low), math.radians(high)),
+        max_force=read.number(bone, "max_force", "backbone.max_force"),
     )
 
 
 def _leg(read: _Reader, legs: dict, name: str) -> LegType:
     path = f"legs.{name}"
-    leg = read.mapping(legs, name, path, ("attach", "orientation", "ranges"))
-    ranges_data = read.mapping(leg, "ranges", f"{path}.ranges", JOINTS)
-    ranges = {}
-    for joint in JOINTS:
-        low, high = read.numbers(ranges_data, joint, f"{path}.ranges.{joint}", 2)
-        if not low < high:
-            raise read.error(
-                f"range must be [min, max] with min < max, got [{low}, {high}]",
-                ranges_data,
-                joint,
-                f"{path}.ranges.{joint}",
-            )
-        ranges[joint] = (math.radians(low), math.radians(high))
+    leg = read.mapping(legs, name, path, ("attach", "orientation", "ranges", "limits"))
+    ranges = _ranges(read, leg, "ranges", path, ordered=False)
+    limits = _ranges(read, leg, "limits", path, ordered=True) if "limits" in leg else None
+    if limits is not None:
+        for joint in JOINTS:
+            low, high = limits[joint]
+            if not all(low - 1e-9 <= a <= high + 1e-9 for a in ranges[joint]):
+                raise read.error(
+                    f"range of {joint} lies outside its limits",
+                    leg["ranges"],
+                    joint,
+                    f"{path}.ranges.{joint}",
+                )
     return LegType(
         name=name,
         attach=read.numbers(leg, "attach", f"{path}.attach", 3),  # type: ignore[arg-type]
@@ -233,4 +310,25 @@ def _leg(read: _Reader, legs: dict, name: str) -> LegType:
             read.number(leg, "orientation", f"{path}.orientation", positive=False)
         ),
         ranges=ranges,
+        limits=limits,
     )
+
+
+def _ranges(
+    read: _Reader, leg: dict, key: str, path: str, *, ordered: bool
+) -> dict[str, tuple[float, float]]:
+    """Per joint [a, b] in degrees -> radians; ``ordered`` demands a < b, else a != b."""
+    data = read.mapping(leg, key, f"{path}.{key}", JOINTS)
+    result = {}
+    for joint in JOINTS:
+        low, high = read.numbers(data, joint, f"{path}.{key}.{joint}", 2)
+        if (ordered and not low < high) or low == high:
+            shape = "[min, max] with min < max" if ordered else "[from, to] with from != to"
+            raise read.error(
+                f"{key[:-1]} must be {shape}, got [{low}, {high}]",
+                data,
+                joint,
+                f"{path}.{key}.{joint}",
+            )
+        result[joint] = (math.radians(low), math.radians(high))
+    return result

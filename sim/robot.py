@@ -56,6 +56,8 @@ class RobotHandle:
     """Link index of each leg's tibia (the foot), in leg order."""
     slider_joints: tuple[int, ...]
     """Rail only: the x and z prismatic joints."""
+    backbone_joint: int = -1
+    """The backbone hinge (AMOS), -1 when the body is one piece."""
 
 
 class ShapeCache:
@@ -78,11 +80,14 @@ class ShapeCache:
             )
         return self._shapes[key]
 
-    def box(self, half_extents: tuple[float, float, float]) -> int:
-        key = ("box", tuple(half_extents))
+    def box(self, half_extents: tuple[float, float, float], position=(0.0, 0.0, 0.0)) -> int:
+        key = ("box", tuple(half_extents), tuple(position))
         if key not in self._shapes:
             self._shapes[key] = p.createCollisionShape(
-                p.GEOM_BOX, halfExtents=list(half_extents), physicsClientId=self.client
+                p.GEOM_BOX,
+                halfExtents=list(half_extents),
+                collisionFramePosition=list(position),
+                physicsClientId=self.client,
             )
         return self._shapes[key]
 
@@ -140,7 +145,7 @@ def build_robot(
     """Create the robot in ``client`` with every leg in its mid posture."""
     seg = morph.segments
     half = tuple(0.5 * s for s in morph.body_size)
-    body_shape = shapes.box(half)  # type: ignore[arg-type]
+    body_shape = shapes.box(half, morph.body_centre)  # type: ignore[arg-type]
     along_x = p.getQuaternionFromEuler([0.0, math.pi / 2, 0.0])
     identity = (0.0, 0.0, 0.0, 1.0)
     troch = shapes.capsule(
@@ -196,9 +201,33 @@ def build_robot(
         body_parent = 0
         sliders = ()
 
-    leg_joints: list[int] = []
-    feet: list[int] = []
-    for spec in legs:
+    backbone_joint = -1
+    bone = morph.backbone
+    if bone is not None:
+        front_centre = (0.5 * bone.size[0], 0.0, 0.0)
+        backbone_joint = add(
+            bone.mass,
+            shapes.box(tuple(0.5 * v for v in bone.size), front_centre),  # type: ignore[arg-type]
+            bone.hinge,
+            identity,
+            front_centre,
+            body_parent,
+            p.JOINT_REVOLUTE,
+            (0.0, -1.0, 0.0),  # up positive
+        )
+
+    # pybullet stores links depth first: children of the front segment must follow it
+    # directly, or the link indices it reports differ from the order they were given in.
+    order = sorted(
+        range(len(legs)), key=lambda k: not (bone is not None and legs[k].leg_type == "fore")
+    )
+    built: dict[int, tuple[int, int, int]] = {}
+    for k in order:
+        spec = legs[k]
+        parent, attach = body_parent, leg_attach(morph, spec)
+        if bone is not None and spec.leg_type == "fore":  # fore legs ride on the front segment
+            parent = backbone_joint + 1
+            attach = tuple(a - h for a, h in zip(attach, bone.hinge, strict=True))
         ox, oy = leg_outward(morph, spec)
         frame = p.getQuaternionFromEuler([0.0, 0.0, math.atan2(oy, ox)])
         tc_axis = (0.0, 0.0, -1.0) if spec.right else (0.0, 0.0, 1.0)
@@ -207,10 +236,10 @@ def build_robot(
         j_tc = add(
             seg["trochanter"].mass,
             troch,
-            leg_attach(morph, spec),
+            attach,
             frame,
             (0.5 * l_tr, 0, 0),
-            body_parent,
+            parent,
             p.JOINT_REVOLUTE,
             tc_axis,
         )
@@ -234,8 +263,9 @@ def build_robot(
             p.JOINT_REVOLUTE,
             up_axis,
         )
-        leg_joints += [j_tc, j_ctr, j_fti]
-        feet.append(j_fti)
+        built[k] = (j_tc, j_ctr, j_fti)
+    leg_joints = [joint for k in range(len(legs)) for joint in built[k]]
+    feet = [built[k][2] for k in range(len(legs))]
 
     if rail is not None:
         base_mass, base_shape = 0.0, -1
@@ -247,6 +277,7 @@ def build_robot(
         baseVisualShapeIndex=-1,
         basePosition=list(base_position),
         baseOrientation=list(identity),
+        baseInertialFramePosition=list(morph.body_centre),
         linkMasses=masses,
         linkCollisionShapeIndices=collisions,
         linkVisualShapeIndices=[-1] * len(masses),
@@ -269,4 +300,5 @@ def build_robot(
         leg_joints=tuple(leg_joints),
         feet=tuple(feet),
         slider_joints=sliders,
+        backbone_joint=backbone_joint,
     )

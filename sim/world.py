@@ -22,12 +22,15 @@ import numpy as np
 
 from nets.errors import InputError
 from nets.interface import (
+    AMOS_MOTORS,
     HEXAPOD_LEG_TYPE,
     HEXAPOD_LEGS,
     JOINTS,
     LEG_MOTORS,
     LEG_SENSORS,
     LEG_TYPES,
+    amos_joint,
+    amos_sensors,
     leg_labels,
 )
 from nets.yamlio import suggest
@@ -111,21 +114,45 @@ class World:
         self.robot: RobotHandle | None = None
         self.scenario: ResolvedScenario | None = None
         self.feet_sensors = FootSensors(self.client, morph, len(legs))
-        n_joints = 3 * len(legs)
-        ranges = [morph.legs[spec.leg_type].ranges[j] for spec in legs for j in JOINTS]
-        self.joint_low = np.array([r[0] for r in ranges])
-        self.joint_high = np.array([r[1] for r in ranges])
-        self._half_span = 0.5 * (self.joint_high - self.joint_low)
-        self._centre = 0.5 * (self.joint_high + self.joint_low)
+        # The motors in motor order: (leg index, joint index), or None for the backbone.
+        # Joint state arrays (angles, velocities, torques) follow the same order.
+        self.amos = morph.interface == "amos"
+        if self.amos:
+            index = {spec.label: k for k, spec in enumerate(legs)}
+            self.joint_slots: list[tuple[int, int] | None] = []
+            for motor in AMOS_MOTORS:
+                leg_joint = amos_joint(motor)
+                self.joint_slots.append(
+                    None if leg_joint is None else (index[leg_joint[0]], JOINTS.index(leg_joint[1]))
+                )
+            self.sensor_labels, self.motor_labels = amos_sensors(), AMOS_MOTORS
+        else:
+            self.joint_slots = [(k, j) for k in range(len(legs)) for j in range(3)]
+            self.sensor_labels = self._labels(LEG_SENSORS)
+            self.motor_labels = self._labels(LEG_MOTORS)
+        n_joints = len(self.joint_slots)
+        # Motor value -1 -> ranges[0], +1 -> ranges[1] (a pair may be reversed).
+        self._ends = np.array([self._range(slot) for slot in self.joint_slots])
+        self.joint_low = self._ends.min(axis=1)
+        self.joint_high = self._ends.max(axis=1)
+        self._half_span = 0.5 * (self._ends[:, 1] - self._ends[:, 0])
+        self._centre = 0.5 * (self._ends[:, 1] + self._ends[:, 0])
         self._mapped = np.zeros(n_joints)
-        self.sensor_labels = self._labels(LEG_SENSORS)
-        self.motor_labels = self._labels(LEG_MOTORS)
+        bone = morph.backbone
+        self._forces = [
+            morph.servo.max_force if slot is not None else bone.max_force  # type: ignore[union-attr]
+            for slot in self.joint_slots
+        ]
         self.n_sensors = len(self.sensor_labels)
         self.n_motors = len(self.motor_labels)
-        # Sensor slots: per leg three angles then the foot.
-        slots = np.arange(self.n_sensors).reshape(len(legs), 4)
-        self._angle_slots = slots[:, :3].ravel()
-        self._foot_slots = slots[:, 3].copy()
+        if self.amos:  # every joint angle in motor order, then the feet
+            self._angle_slots = np.arange(n_joints)
+            self._foot_slots = np.arange(n_joints, self.n_sensors)
+        else:  # per leg three angles then the foot
+            slots = np.arange(self.n_sensors).reshape(len(legs), 4)
+            self._angle_slots = slots[:, :3].ravel()
+            self._foot_slots = slots[:, 3].copy()
+        self._joint_ids: list[int] = []
         # State read after every step() (preallocated, overwritten in place).
         self.joint_angles = np.zeros(n_joints)
         self.joint_velocities = np.zeros(n_joints)
@@ -134,6 +161,8 @@ class World:
         self.body_orientation = np.array([0.0, 0.0, 0.0, 1.0])
         self.foot_readings = np.zeros(len(legs))
         self.foot_contacts = np.zeros(len(legs), dtype=bool)
+        self.foot_forces = np.zeros(len(legs))
+        """Sum of the contact normal forces on each foot (N), read after every step."""
         self.feet_z = np.zeros(len(legs))
         self._foot_pos = np.zeros((len(legs), 3))
         self._foot_rot = np.zeros((len(legs), 9))
@@ -142,10 +171,17 @@ class World:
         self.motor_command = np.zeros(self.n_motors)
         self._sent_targets: list[float] = [float("nan")] * self.n_motors
         self._rng = np.random.default_rng(0)
+        self.physics_steps_per_net_step = max(1, round(morph.control_period / options.time_step))
         self.start_x = max(foot_point(morph, s, mid_posture(morph, s))[0] for s in legs)
         self._setup_engine()
 
     # ---- construction -------------------------------------------------------------------
+    def _range(self, slot: tuple[int, int] | None) -> tuple[float, float]:
+        if slot is None:
+            return self.morph.backbone.range  # type: ignore[union-attr]
+        leg, joint = slot
+        return self.morph.legs[self.legs[leg].leg_type].ranges[JOINTS[joint]]
+
     def _labels(self, names: tuple[str, ...]) -> tuple[str, ...]:
         if len(self.legs) == 1:
             return names
@@ -220,6 +256,31 @@ class World:
     def _configure_robot(self) -> None:
         c, robot, morph = self.client, self.robot, self.morph
         assert robot is not None
+        self._joint_ids = [
+            robot.backbone_joint if slot is None else robot.leg_joints[3 * slot[0] + slot[1]]
+            for slot in self.joint_slots
+        ]
+        for spec, first in zip(self.legs, range(0, len(robot.leg_joints), 3), strict=True):
+            limits = morph.legs[spec.leg_type].limits
+            if limits is None:
+                continue
+            for joint, name in zip(robot.leg_joints[first : first + 3], JOINTS, strict=True):
+                p.changeDynamics(
+                    robot.body_id,
+                    joint,
+                    jointLowerLimit=limits[name][0],
+                    jointUpperLimit=limits[name][1],
+                    physicsClientId=c,
+                )
+        if robot.backbone_joint >= 0:
+            low, high = sorted(morph.backbone.range)  # type: ignore[union-attr]
+            p.changeDynamics(
+                robot.body_id,
+                robot.backbone_joint,
+                jointLowerLimit=low,
+                jointUpperLimit=high,
+                physicsClientId=c,
+            )
         for spec, first in zip(self.legs, range(0, len(robot.leg_joints), 3), strict=True):
             for joint, angle in zip(
                 robot.leg_joints[first : first + 3], mid_posture(morph, spec), strict=True
@@ -271,8 +332,8 @@ class World:
         body, client, servo = robot.body_id, self.client, self.morph.servo
         control = p.setJointMotorControl2
         mode = p.POSITION_CONTROL
-        sent = self._sent_targets
-        for k, (joint, target) in enumerate(zip(robot.leg_joints, targets, strict=True)):
+        sent, forces = self._sent_targets, self._forces
+        for k, (joint, target) in enumerate(zip(self._joint_ids, targets, strict=True)):
             if target == sent[k]:
                 continue
             sent[k] = target
@@ -281,7 +342,7 @@ class World:
                 joint,
                 mode,
                 targetPosition=target,
-                force=servo.max_force,
+                force=forces[k],
                 positionGain=servo.position_gain,
                 velocityGain=servo.velocity_gain,
                 maxVelocity=servo.max_velocity,
@@ -320,12 +381,15 @@ class World:
         self.feet_sensors.read(
             self._foot_pos, self._foot_rot.reshape(-1, 3, 3), self.foot_readings, self.terrain.top
         )
-        contacts = self.foot_contacts
+        contacts, forces = self.foot_contacts, self.foot_forces
         contacts[:] = False
+        forces[:] = 0.0
         feet = robot.feet
         for contact in p.getContactPoints(bodyA=robot.body_id, physicsClientId=c):
             if contact[2] != robot.body_id and contact[3] in feet:
-                contacts[feet.index(contact[3])] = True
+                leg = feet.index(contact[3])
+                contacts[leg] = True
+                forces[leg] += contact[9]
 
     @property
     def foot_positions(self) -> np.ndarray:
@@ -427,7 +491,7 @@ class HexapodWorld(World):
 
     def _configure_robot(self) -> None:
         super()._configure_robot()
-        self._state_joints = list(self.robot.leg_joints)  # type: ignore[union-attr]
+        self._state_joints = list(self._joint_ids)
 
     def _read_state(self) -> None:
         robot = self.robot

@@ -9,6 +9,7 @@ meta:
     i2: 1.0
     i3: -1.0
     i4: -1.0
+    world: ''
   pcpg_phase_lengths:
     up: 8.044444444444444
     down: 36.63636363636363

@@ -31,6 +31,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from nets.errors import InputError
+from nets.interface import interface_for
 from nets.model import Net, Neuron, Synapse
 
 A, B, C = 1.7246, -2.48285, -1.7246
@@ -113,9 +115,19 @@ class _Builder:
 
 
 def amos_mnn(
-    mi: float = 0.1, i1: float = 0.0, i2: float = 1.0, i3: float = -1.0, i4: float = -1.0
+    mi: float = 0.1,
+    i1: float = 0.0,
+    i2: float = 1.0,
+    i3: float = -1.0,
+    i4: float = -1.0,
+    world: str = "",
 ) -> Net:
-    """The MNN at modulatory input ``mi`` with steering inputs I1..I4 (see module doc)."""
+    """The MNN at modulatory input ``mi`` with steering inputs I1..I4 (see module doc).
+
+    The MNN is open loop: it has no input neurons. ``world`` (e.g. 'hexapod:amos') adds
+    one unconnected input neuron per sensor of that world, labelled like the sensors and
+    numbered after every other neuron, so the net runs there (and evolution may connect
+    them); the outputs must match the world's motors, i.e. the AMOS order."""
     up_len, down_len = cpg_phase_lengths(mi)
     b = _Builder()
     for label in MOTOR_ORDER:  # outputs first: ids 1..19 in AMOS joint order
@@ -206,6 +218,16 @@ def amos_mnn(
     for motor, source, weight, delay in fti:
         b.link(source, motor, weight, delay + 1)
     b.neurons[b.ids["BJ"] - 1] = Neuron(b.ids["BJ"], "output", "BJ", -0.05, "clip", True)
+    if world:
+        sensors, motors = interface_for(world)
+        if tuple(motors) != MOTOR_ORDER:
+            raise InputError(
+                f"world {world!r} has motors {', '.join(motors)}, not the AMOS order "
+                f"{' '.join(MOTOR_ORDER)}; use a world with the AMOS layout (hexapod:amos)",
+                key="world",
+            )
+        for label in sensors:
+            b.neuron(label, "input", transfer="linear")
 
     return Net(
         neurons=tuple(b.neurons),
@@ -214,7 +236,7 @@ def amos_mnn(
         description=f"AMOS II modular neural network, mi={mi} (CPG, PCPG, PSN, VRNs, delays)",
         meta={
             "seed": "amos-mnn",
-            "params": {"mi": mi, "i1": i1, "i2": i2, "i3": i3, "i4": i4},
+            "params": {"mi": mi, "i1": i1, "i2": i2, "i3": i3, "i4": i4, "world": world},
             "pcpg_phase_lengths": {"up": up_len, "down": down_len},
         },
     )
