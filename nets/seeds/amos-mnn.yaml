@@ -10,6 +10,7 @@ meta:
     i3: -1.0
     i4: -1.0
     world: ''
+    protected: true
   pcpg_phase_lengths:
     up: 8.044444444444444
     down: 36.63636363636363

@@ -95,7 +95,8 @@ def cpg_phase_lengths(mi: float, steps: int = 3000) -> tuple[float, float]:
 class _Builder:
     """Collects neurons by label and synapses by label pairs."""
 
-    def __init__(self) -> None:
+    def __init__(self, protected: bool = True) -> None:
+        self.protected = protected
         self.neurons: list[Neuron] = []
         self.synapses: list[Synapse] = []
         self.ids: dict[str, int] = {}
@@ -105,12 +106,12 @@ class _Builder:
     ) -> None:
         self.ids[label] = len(self.neurons) + 1
         self.neurons.append(
-            Neuron(self.ids[label], role, label, float(bias), transfer, protected=True)
+            Neuron(self.ids[label], role, label, float(bias), transfer, self.protected)
         )
 
     def link(self, source: str, target: str, weight: float, delay: int = 0) -> None:
         self.synapses.append(
-            Synapse(self.ids[source], self.ids[target], float(weight), delay, protected=True)
+            Synapse(self.ids[source], self.ids[target], float(weight), delay, self.protected)
         )
 
 
@@ -121,15 +122,20 @@ def amos_mnn(
     i3: float = -1.0,
     i4: float = -1.0,
     world: str = "",
+    protected: bool = True,
 ) -> Net:
     """The MNN at modulatory input ``mi`` with steering inputs I1..I4 (see module doc).
 
     The MNN is open loop: it has no input neurons. ``world`` (e.g. 'hexapod:amos') adds
     one unconnected input neuron per sensor of that world, labelled like the sensors and
     numbered after every other neuron, so the net runs there (and evolution may connect
-    them); the outputs must match the world's motors, i.e. the AMOS order."""
+    them); the outputs must match the world's motors, i.e. the AMOS order.
+
+    ``protected`` False leaves neurons and synapses unprotected, so an evolution in
+    'parameters' mode (weights and biases only, no structural operators) can tune them
+    while the structure stays the MNN's (``configs/amos_seed.yaml``)."""
     up_len, down_len = cpg_phase_lengths(mi)
-    b = _Builder()
+    b = _Builder(protected)
     for label in MOTOR_ORDER:  # outputs first: ids 1..19 in AMOS joint order
         b.neuron(label, "output", transfer="clip")
     for label, value in (("I1", i1), ("I2", i2), ("I3", i3), ("I4", i4)):
@@ -217,7 +223,7 @@ def amos_mnn(
     )
     for motor, source, weight, delay in fti:
         b.link(source, motor, weight, delay + 1)
-    b.neurons[b.ids["BJ"] - 1] = Neuron(b.ids["BJ"], "output", "BJ", -0.05, "clip", True)
+    b.neurons[b.ids["BJ"] - 1] = Neuron(b.ids["BJ"], "output", "BJ", -0.05, "clip", protected)
     if world:
         sensors, motors = interface_for(world)
         if tuple(motors) != MOTOR_ORDER:
@@ -236,7 +242,10 @@ def amos_mnn(
         description=f"AMOS II modular neural network, mi={mi} (CPG, PCPG, PSN, VRNs, delays)",
         meta={
             "seed": "amos-mnn",
-            "params": {"mi": mi, "i1": i1, "i2": i2, "i3": i3, "i4": i4, "world": world},
+            "params": {
+                **{"mi": mi, "i1": i1, "i2": i2, "i3": i3, "i4": i4},
+                **{"world": world, "protected": protected},
+            },
             "pcpg_phase_lengths": {"up": up_len, "down": down_len},
         },
     )
