@@ -41,6 +41,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     replay.add_argument("--gait", metavar="PNG", help="write a footfall diagram here")
     replay.add_argument("--plot", metavar="PNG", help="plot every sensor, motor and neuron")
     replay.set_defaults(func=cmd_replay)
+    from sim.amos_study import register as register_cot
+
+    register_cot(subparsers)
 
 
 def cmd_replay(args: argparse.Namespace) -> int:

@@ -66,8 +66,13 @@ class WorldOptions:
     """Default sd of the gaussian noise on every sensor and motor value (2 %, thesis)."""
     rail_load: float | None = None
     """Mass carried on the rail; None = the body's tripod share (see :func:`rail_load`)."""
-    rail_friction: float = 0.05
-    """Coulomb friction force (uf) of the rail against forward/backward motion."""
+    rail_friction: float = 0.3
+    """Coulomb friction force (uf) of the rail against forward/backward motion. Low
+    friction lets the body glide on between steps: at 0.05 an evolved hind leg kicked the
+    body to 0.155 ul/s and it coasted through every swing (decelerating 0.12 ul/s^2), far
+    above what stance alone can give. 0.3 stops a 0.08 ul/s body within about 0.15 s, so
+    the body moves essentially only while the foot pushes, as it would between the other
+    legs of a walker; the same net then walks 0.079 ul/s (0.6: 0.064)."""
     rail_clearance: float = 0.002
     """Height of the foot above flat ground, in its mid posture, with the body on the stop."""
     carriage_mass: float = 0.05
@@ -77,6 +82,17 @@ class WorldOptions:
     creeps (a rail leg holding a stance posture slid 6 mm/s with 2.2 of 3.2 uf friction)."""
     gui: bool = False
     """Open the pybullet window (needs a display)."""
+    ground: str = "hard"
+    """Ground contact: 'hard' (Bullet's rigid contact) or 'soft' (compliant: contact
+    stiffness SOFT_GROUND_STIFFNESS and damping SOFT_GROUND_DAMPING on every terrain body,
+    the feet sink about a centimetre under the AMOS robot)."""
+
+
+GROUNDS = ("hard", "soft")
+SOFT_GROUND_STIFFNESS = 2.0e4
+"""N/m of pybullet's soft contact on 'soft' ground."""
+SOFT_GROUND_DAMPING = 3.0e2
+"""N s/m on 'soft' ground."""
 
 
 def rail_load(morph: Morphology) -> float:
@@ -237,6 +253,15 @@ class World:
             self.robot = None
             self.terrain = build_terrain(c, scenario, self.start_x)
             self.scenario = scenario
+            if self.options.ground == "soft":
+                for body in self.terrain.bodies:
+                    p.changeDynamics(
+                        body,
+                        -1,
+                        contactStiffness=SOFT_GROUND_STIFFNESS,
+                        contactDamping=SOFT_GROUND_DAMPING,
+                        physicsClientId=c,
+                    )
         if self.robot is not None:
             p.removeBody(self.robot.body_id, physicsClientId=c)
         self.robot = build_robot(
@@ -542,6 +567,12 @@ def make_world(name: str, *, morphology: str | None = None, **options) -> World:
                 key=key,
             )
     world_options = replace(WorldOptions(), **options)
+    if world_options.ground not in GROUNDS:
+        raise InputError(
+            f"unknown ground {world_options.ground!r}{suggest(world_options.ground, GROUNDS)}; "
+            f"expected one of {', '.join(GROUNDS)}",
+            key="ground",
+        )
     if world_options.gui and not has_display():
         raise InputError(
             "--gui needs a display, and none was found (DISPLAY is not set); "

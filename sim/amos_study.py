@@ -1,0 +1,238 @@
+"""``ens3 cot``: the AMOS MNN's nine gaits on hexapod:amos, per ground: speed, stepping,
+gait indices and cost of transport (Xiong et al. 2015 eq. 14, Fig. 14).
+
+Per trial: P_avg = mean over the counted net steps of sum_j |torque_j x velocity_j| (the
+executor's ``energy`` over the counted time; joint states sampled once per net step),
+v_avg = the executor's ``mean_speed`` (forward, x), COT = P_avg / (m g v_avg) with m the
+simulated mass. COT is reported only for a robot that went forward (v_avg > 1 mm/s).
+Stepping is read from foot contacts after short gaps (<= 2 net steps, contact chatter of
+a rigid foot) are filled; ``analysis.gait.analyse_gait`` gives frequency and indices.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from nets.errors import InputError
+
+GAITS = (0.02, 0.04, 0.06, 0.08, 0.10, 0.12, 0.14, 0.16, 0.18)
+"""The nine gaits (MNN modulatory input mi) of the paper."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class GaitRun:
+    """One trial of the MNN at one gait on one ground."""
+
+    ground: str
+    mi: float
+    repeat: int
+    speed: float
+    """m/s forward."""
+    lateral: float
+    """Sideways drift at the end (m)."""
+    power: float
+    """Mean mechanical power, W."""
+    cot: float
+    """NaN when the robot did not go forward."""
+    step_frequency: float
+    """Mean over legs, steps per second."""
+    duty_factor: float
+    tripod_index: float
+    wave_index: float
+    fallen: bool
+
+
+def stance(contacts: np.ndarray, gap: int = 2) -> np.ndarray:
+    """Foot contacts with swing gaps of at most ``gap`` steps filled (contact chatter)."""
+    result = np.asarray(contacts, dtype=bool).copy()
+    for leg in range(result.shape[1]):
+        column = result[:, leg]
+        on = np.flatnonzero(column)
+        for a, b in zip(on[:-1], on[1:], strict=True):
+            if 1 < b - a <= gap + 1:
+                column[a:b] = True
+    return result
+
+
+def run_gait(world, mi: float, repeat: int, *, steps: int, warmup: int, ground: str) -> GaitRun:
+    """One MNN trial at gait ``mi`` in ``world`` (seed = repeat)."""
+    from analysis.gait import analyse_gait
+    from nets import seed_net
+    from sim.executor import run_trial
+
+    net = seed_net("amos-mnn", mi=mi, world="hexapod:amos")
+    result = run_trial(net, world, "flat", steps, seed=repeat, warmup=warmup, record=True)
+    trace = result.trace
+    counted = max(1, result.steps_run - warmup)
+    power = result.energy / (counted * result.net_dt)
+    weight = world.morph.total_mass * world.options.gravity
+    speed = result.mean_speed
+    cot = power / (weight * speed) if speed > 1e-3 else float("nan")
+    gait = analyse_gait(stance(trace.foot_contacts[warmup:]), trace.leg_labels, result.net_dt)
+
+    def index(value):
+        return float("nan") if value is None else float(value)
+
+    return GaitRun(
+        ground=ground,
+        mi=mi,
+        repeat=repeat,
+        speed=speed,
+        lateral=float(trace.body_position[-1, 1] - trace.body_position[warmup, 1]),
+        power=power,
+        cot=cot,
+        step_frequency=float(np.mean(list(gait.step_frequency.values()))),
+        duty_factor=float(np.mean(list(gait.duty_factor.values()))),
+        tripod_index=index(gait.tripod_index),
+        wave_index=index(gait.wave_index),
+        fallen=result.fallen or result.failed,
+    )
+
+
+def sweep(
+    grounds: tuple[str, ...],
+    gaits: tuple[float, ...] = GAITS,
+    repeats: int = 1,
+    *,
+    steps: int = 700,
+    warmup: int = 200,
+    vaam: bool = False,
+) -> list[GaitRun]:
+    """Every gait on every ground, ``repeats`` trials each (seeds 0 .. repeats - 1)."""
+    from sim.world import make_world
+
+    if vaam:
+        raise InputError("--vaam: the VAAM layer is not built yet (see sim/README_SECTION.md)")
+    runs = []
+    for ground in grounds:
+        world = make_world("hexapod:amos", ground=ground)
+        for mi in gaits:
+            for repeat in range(repeats):
+                runs.append(run_gait(world, mi, repeat, steps=steps, warmup=warmup, ground=ground))
+        world.close()
+    return runs
+
+
+def write_table(runs: list[GaitRun], path: Path) -> None:
+    with open(path, "w", newline="", encoding="utf-8") as handle:
+        fields = list(asdict(runs[0]))
+        writer = csv.DictWriter(handle, fieldnames=fields)
+        writer.writeheader()
+        for run in runs:
+            writer.writerow(
+                {k: (f"{v:.5g}" if isinstance(v, float) else v) for k, v in asdict(run).items()}
+            )
+
+
+def summary(runs: list[GaitRun]) -> list[dict]:
+    """Mean over repeats per (ground, mi)."""
+    keys = sorted({(r.ground, r.mi) for r in runs}, key=lambda k: (k[0], k[1]))
+    rows = []
+    for ground, mi in keys:
+        group = [r for r in runs if r.ground == ground and r.mi == mi]
+        row = {"ground": ground, "mi": mi, "n": len(group)}
+        for name in (
+            "speed",
+            "power",
+            "cot",
+            "step_frequency",
+            "duty_factor",
+            "tripod_index",
+            "wave_index",
+            "lateral",
+        ):
+            values = np.array([getattr(r, name) for r in group], dtype=float)
+            row[name] = float(np.nanmean(values)) if np.isfinite(values).any() else float("nan")
+        rows.append(row)
+    return rows
+
+
+def plot(rows: list[dict], path: Path) -> None:
+    """COT and speed against the gait, one line per ground (like the paper's Fig. 14)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.6), dpi=100)
+    for ground in sorted({r["ground"] for r in rows}):
+        group = [r for r in rows if r["ground"] == ground]
+        mi = [r["mi"] for r in group]
+        axes[0].plot(mi, [r["cot"] for r in group], "o-", label=ground)
+        axes[1].plot(mi, [r["speed"] for r in group], "o-", label=ground)
+        axes[2].plot(mi, [r["step_frequency"] for r in group], "o-", label=ground)
+    for ax, label in zip(
+        axes, ("cost of transport", "speed [m/s]", "step frequency [1/s]"), strict=True
+    ):
+        ax.set_xlabel("MNN gait mi")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].legend()
+    fig.suptitle("AMOS MNN on hexapod:amos")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    cot = subparsers.add_parser(
+        "cot", help="AMOS MNN gaits on hexapod:amos: speed, gait indices, cost of transport"
+    )
+    cot.add_argument("--world", default="hexapod:amos", help="only hexapod:amos (default)")
+    cot.add_argument("--grounds", default="hard,soft", help="comma list of hard, soft")
+    cot.add_argument("--gaits", default=",".join(f"{g:g}" for g in GAITS), help="mi values")
+    cot.add_argument("--repeats", type=int, default=1, help="trials per gait and ground")
+    cot.add_argument("--steps", type=int, default=700, help="net steps per trial (50 Hz)")
+    cot.add_argument("--warmup", type=int, default=200, help="net steps not counted")
+    cot.add_argument("--vaam", action="store_true", help="with the VAAM layer (not built yet)")
+    cot.add_argument(
+        "--out", required=True, metavar="DIR", help="writes runs.csv, cot.csv, cot.png"
+    )
+    cot.set_defaults(func=cmd_cot)
+
+
+def cmd_cot(args: argparse.Namespace) -> int:
+    from sim.world import GROUNDS
+
+    if args.world != "hexapod:amos":
+        raise InputError(f"--world: only hexapod:amos runs the MNN, got {args.world!r}")
+    grounds = tuple(g.strip() for g in args.grounds.split(",") if g.strip())
+    for ground in grounds:
+        if ground not in GROUNDS:
+            raise InputError(f"--grounds: unknown {ground!r}; expected {', '.join(GROUNDS)}")
+    try:
+        gaits = tuple(float(g) for g in args.gaits.split(","))
+    except ValueError as err:
+        raise InputError(f"--gaits: expected numbers, got {args.gaits!r}") from err
+    if args.repeats < 1 or args.steps <= args.warmup:
+        raise InputError("need --repeats >= 1 and --steps > --warmup")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    runs = sweep(grounds, gaits, args.repeats, steps=args.steps, warmup=args.warmup, vaam=args.vaam)
+    write_table(runs, out / "runs.csv")
+    rows = summary(runs)
+    with open(out / "cot.csv", "w", newline="", encoding="utf-8") as handle:
+        writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
+        writer.writeheader()
+        for row in rows:
+            writer.writerow(
+                {k: (f"{v:.4g}" if isinstance(v, float) else v) for k, v in row.items()}
+            )
+    plot(rows, out / "cot.png")
+    print(
+        f"{'ground':<6} {'mi':>5} {'v m/s':>7} {'P W':>7} {'COT':>7} {'f 1/s':>6} "
+        f"{'duty':>5} {'tripod':>7} {'wave':>7} {'drift m':>8}"
+    )
+    for r in rows:
+        print(
+            f"{r['ground']:<6} {r['mi']:5.2f} {r['speed']:7.3f} {r['power']:7.2f} "
+            f"{r['cot']:7.2f} {r['step_frequency']:6.2f} {r['duty_factor']:5.2f} "
+            f"{r['tripod_index']:7.2f} {r['wave_index']:7.2f} {r['lateral']:8.2f}"
+        )
+    print(f"wrote {out / 'runs.csv'}, {out / 'cot.csv'}, {out / 'cot.png'}")
+    return 0
