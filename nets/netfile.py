@@ -21,14 +21,13 @@ protected false). ``from``/``to`` take an id or a unique label. Floats are writt
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from nets.errors import InputError, problems_error
+from nets.files import read_text, write_atomic
 from nets.model import Net, Neuron, Synapse, neuron_problems, synapse_problems
 from nets.yamlio import line_of, parse_yaml, suggest
 
@@ -98,20 +97,6 @@ def save_net(net: Net, path: str | Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     write_atomic(path, dumps_net(net))
     return path
-
-
-def write_atomic(path: Path, text: str) -> None:
-    """Write text to ``path`` so readers see either the old or the complete new file."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 # ---- reading ---------------------------------------------------------------------------
@@ -328,27 +313,13 @@ def loads_net(text: str, source: str | Path = "<string>") -> Net:
 
 def load_net(path: str | Path) -> Net:
     """Read a net file; a missing file or any problem in it raises InputError."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError("net file not found", file=path) from None
-    except (OSError, UnicodeDecodeError) as err:
-        raise InputError(f"cannot read net file: {err}", file=path) from None
-    return loads_net(text, path)
+    return loads_net(read_text(path, "net file"), path)
 
 
 def check_net_file(path: str | Path) -> list[InputError]:
     """Every problem in a net file (empty list when it is valid)."""
-    path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        return [InputError("net file not found", file=path)]
-    except (OSError, UnicodeDecodeError) as err:
-        return [InputError(f"cannot read net file: {err}", file=path)]
-    try:
-        return check_net_text(text, path)[1]
+        return check_net_text(read_text(path, "net file"), path)[1]
     except InputError as err:
         return [err]
 

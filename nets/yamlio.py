@@ -15,6 +15,7 @@ from typing import Any
 import yaml
 
 from nets.errors import InputError
+from nets.files import read_text
 
 
 class LineDict(dict):
@@ -86,18 +87,9 @@ def parse_yaml(text: str, source: str | Path = "<string>") -> Any:
         raise InputError(f"YAML error: {err}", file=source) from None
 
 
-def load_yaml(path: str | Path) -> Any:
+def load_yaml(path: str | Path, what: str = "file") -> Any:
     """Read and parse a YAML file; a missing or unreadable file is an InputError."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError("file not found", file=path) from None
-    except IsADirectoryError:
-        raise InputError("is a directory, expected a YAML file", file=path) from None
-    except (OSError, UnicodeDecodeError) as err:
-        raise InputError(f"cannot read file: {err}", file=path) from None
-    return parse_yaml(text, path)
+    return parse_yaml(read_text(path, what), path)
 
 
 def line_of(container: Any, key: Any) -> int | None:

@@ -1,0 +1,45 @@
+"""Reading files with user-facing errors, and writing them atomically.
+
+Every file the project reads on a user's behalf goes through :func:`read_text`, so a
+missing or unreadable file is one :class:`~nets.errors.InputError` naming it; every
+file a run writes goes through :func:`write_atomic`, so a reader (or a resumed run after
+a kill) sees the old file or the complete new one, never a part.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+from nets.errors import InputError
+
+
+def read_text(path: str | Path, what: str = "file") -> str:
+    """The UTF-8 text of ``path``; InputError('<what> not found', ...) otherwise."""
+    path = Path(path)
+    try:
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(f"{what} not found", file=path) from None
+    except IsADirectoryError:
+        raise InputError(f"is a directory, expected a {what}", file=path) from None
+    except (OSError, UnicodeDecodeError) as err:
+        raise InputError(f"cannot read {what}: {err}", file=path) from None
+
+
+def write_atomic(path: str | Path, data: str | bytes) -> Path:
+    """Write text (UTF-8) or bytes via a temporary file in the same folder and a rename."""
+    path = Path(path)
+    payload = data.encode("utf-8") if isinstance(data, str) else data
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(payload)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
