@@ -6,6 +6,7 @@ anything else is a bug and keeps its traceback.
 
 from __future__ import annotations
 
+import difflib
 from pathlib import Path
 
 
@@ -56,3 +57,9 @@ def problems_error(problems: list[InputError]) -> InputError:
         return problems[0]
     body = "\n".join(f"  {p}" for p in problems)
     return InputError(f"{len(problems)} problems:\n{body}")
+
+
+def suggest(name: str, choices: list[str] | tuple[str, ...]) -> str:
+    """A ' (did you mean X?)' hint for a misspelt name, or an empty string."""
+    close = difflib.get_close_matches(str(name), [str(c) for c in choices], n=1, cutoff=0.6)
+    return f" (did you mean {close[0]!r}?)" if close else ""

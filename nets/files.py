@@ -12,7 +12,7 @@ import os
 import tempfile
 from pathlib import Path
 
-from nets.errors import InputError
+from nets.errors import InputError, suggest
 
 
 def read_text(path: str | Path, what: str = "file") -> str:
@@ -42,4 +42,24 @@ def write_atomic(path: str | Path, data: str | bytes) -> Path:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+    return path
+
+
+def library_names(folder: Path) -> list[str]:
+    """Names (file stems) of the YAML files shipped in a library folder, sorted."""
+    return sorted(path.stem for path in Path(folder).glob("*.yaml"))
+
+
+def library_path(folder: Path, name_or_path: str | Path, kind: str) -> Path:
+    """The file for a shipped name in ``folder``, or the path itself when it names a file
+    (ends in .yaml/.yml or contains a '/'); an unknown name is an InputError with hints."""
+    text = str(name_or_path)
+    if text.endswith((".yaml", ".yml")) or "/" in text:
+        return Path(text)
+    path = Path(folder) / f"{text}.yaml"
+    if not path.is_file():
+        names = library_names(folder)
+        raise InputError(
+            f"unknown {kind} {text!r}{suggest(text, names)}; known: {', '.join(names)}"
+        )
     return path

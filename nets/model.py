@@ -15,7 +15,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from nets.errors import InputError
+from nets.errors import InputError, suggest
 from nets.transfer import TRANSFER_FUNCTIONS
 
 ROLES = ("input", "output", "hidden")
@@ -152,8 +152,6 @@ class Net:
         matches = [i for i, n in enumerate(self.neurons) if n.label == ref]
         if not matches:
             labels = sorted({n.label for n in self.neurons if n.label})
-            from nets.yamlio import suggest
-
             raise InputError(f"no neuron labelled {ref!r}{suggest(str(ref), labels)}")
         if len(matches) > 1:
             ids = ", ".join(str(self.neurons[i].id) for i in matches)

@@ -8,13 +8,13 @@ morphologies) is read through here.
 
 from __future__ import annotations
 
-import difflib
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from nets.errors import InputError
+from nets.errors import suggest as suggest  # re-exported: the hint helper lives in errors
 from nets.files import read_text
 
 
@@ -96,12 +96,6 @@ def line_of(container: Any, key: Any) -> int | None:
     """Line of ``key`` inside a LineDict/LineList, or None for plain containers."""
     finder = getattr(container, "line_of", None)
     return finder(key) if finder is not None else None
-
-
-def suggest(name: str, choices: list[str] | tuple[str, ...]) -> str:
-    """A ' (did you mean X?)' hint for a misspelt name, or an empty string."""
-    close = difflib.get_close_matches(str(name), [str(c) for c in choices], n=1, cutoff=0.6)
-    return f" (did you mean {close[0]!r}?)" if close else ""
 
 
 def dump_yaml(data: Any) -> str:

@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from nets.errors import InputError
+from nets.files import library_names, library_path
 from nets.yamlio import line_of, load_yaml, suggest
 from scenarios.model import (
     FEATURE_PARAMS,
@@ -40,21 +41,12 @@ _TOP_KEYS = ("name", "description", "figure", "friction", "features")
 
 def list_scenarios() -> list[str]:
     """Names of the shipped scenarios, sorted."""
-    return sorted(path.stem for path in LIBRARY.glob("*.yaml"))
+    return library_names(LIBRARY)
 
 
 def scenario_path(name_or_path: str | Path) -> Path:
     """The file of a shipped scenario name, or the path itself if it names a file."""
-    text = str(name_or_path)
-    if text.endswith((".yaml", ".yml")) or "/" in text:
-        return Path(text)
-    path = LIBRARY / f"{text}.yaml"
-    if not path.is_file():
-        names = list_scenarios()
-        raise InputError(
-            f"unknown scenario {text!r}{suggest(text, names)}; known: {', '.join(names)}"
-        )
-    return path
+    return library_path(LIBRARY, name_or_path, "scenario")
 
 
 _CACHE: dict[Path, Scenario] = {}

@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from nets.errors import InputError
+from nets.files import library_names, library_path
 from nets.interface import JOINTS, LEG_TYPES
 from nets.yamlio import line_of, load_yaml, suggest
 
@@ -121,21 +122,12 @@ class Morphology:
 
 def list_morphologies() -> list[str]:
     """Names of the morphologies shipped with the package."""
-    return sorted(path.stem for path in MORPHOLOGY_DIR.glob("*.yaml"))
+    return library_names(MORPHOLOGY_DIR)
 
 
 def morphology_path(name_or_path: str | Path) -> Path:
     """The YAML file of a shipped morphology name, or the given path if it is a file."""
-    text = str(name_or_path)
-    if text.endswith((".yaml", ".yml")) or "/" in text:
-        return Path(text)
-    path = MORPHOLOGY_DIR / f"{text}.yaml"
-    if not path.is_file():
-        names = list_morphologies()
-        raise InputError(
-            f"unknown morphology {text!r}{suggest(text, names)}; known: {', '.join(names)}"
-        )
-    return path
+    return library_path(MORPHOLOGY_DIR, name_or_path, "morphology")
 
 
 _CACHE: dict[Path, Morphology] = {}
