@@ -13,6 +13,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+from evo.coevolution import Coevolution, CoevolutionState, start_coevolution
 from evo.control import control_text
 from evo.evaluate import Evaluator
 from evo.run import Evolution, start_run
@@ -43,8 +44,16 @@ def evolve(
         shutil.rmtree(out)
     RunStore.check_new(out)
     with Evaluator(jobs, backend, scheduler) as evaluator:
-        store, state = start_run(prepared, out)
-        return Evolution(store, state, evaluator, progress=progress).run()
+        if prepared.populations:
+            store, state = start_coevolution(prepared, str(out))
+        else:
+            store, state = start_run(prepared, out)
+        return engine_for(state)(store, state, evaluator, progress=progress).run()
+
+
+def engine_for(state: RunState) -> type[Evolution]:
+    """The generation loop a run state belongs to: a single run or a co-evolution."""
+    return Coevolution if isinstance(state, CoevolutionState) else Evolution
 
 
 def resume(
@@ -69,7 +78,7 @@ def resume(
         state.control_text = text
     state.finished = False  # the loop re-checks the limit (control.yaml may have raised it)
     with Evaluator(jobs, backend, scheduler) as evaluator:
-        evolution = Evolution(store, state, evaluator, progress=progress)
+        evolution = engine_for(state)(store, state, evaluator, progress=progress)
         evolution.event(
             f"resumed after generation {state.generation}"
             + (f" with generations={generations}" if generations else "")
@@ -85,7 +94,7 @@ def run_status(run_dir: str | Path) -> str:
     lines = [
         f"run        {store.path}",
         f"world      {config.world}; scenarios {', '.join(config.scenarios)}",
-        f"seeds      {', '.join(str(s) for s in config.seeds)}",
+        *seed_lines(state),
         f"state      {'finished' if state.finished else 'not finished'}; "
         f"generations done {state.generation + 1}"
         + (f" of {config.generations}" if config.generations else " (no limit)"),
@@ -105,3 +114,21 @@ def run_status(run_dir: str | Path) -> str:
     if state.events:
         lines.append(f"last event {state.events[-1]}")
     return "\n".join(lines) + "\n"
+
+
+def seed_lines(state: RunState) -> list[str]:
+    """The 'seeds' line of a single run; one line per population of a co-evolution."""
+    config = state.config
+    if not isinstance(state, CoevolutionState):
+        return [f"seeds      {', '.join(str(s) for s in config.seeds)}"]
+    section = config.coevolution
+    lines = [
+        f"coevolution partners {section.partners}"
+        + (f" (k={section.teams})" if section.partners == "mean" else "")
+        + f"; coupling mode {section.coupling_mode}"
+    ]
+    for name, members in state.populations.items():
+        best = max((m.fitness for m in members if not m.failed), default=float("nan"))
+        seeds = ", ".join(str(s) for s in getattr(section, name))
+        lines.append(f"{name:<10} {len(members)} members, best {best:.4g}; seeds {seeds}")
+    return lines

@@ -16,7 +16,7 @@ from typing import Any
 
 from evo.schedule import Schedule, value_at
 
-WORLDS_WITHOUT_PHYSICS = ("none",)
+WORLDS_WITHOUT_PHYSICS = ("none", "none:hexapod")
 
 
 def option(
@@ -157,10 +157,47 @@ class SeedRef:
         return f"{self.net} " + " ".join(f"{k}={v}" for k, v in self.params.items())
 
 
+PARTNER_CHOICES = ("best", "random", "mean")
+COUPLING_MODES = ("ipsilateral", "any")  # nets.connector.COUPLING_MODES, kept import-free
+
+
+@dataclass(frozen=True, kw_only=True)
+class Coevolution:
+    """Four populations evolved in parallel and judged together as one hexapod (thesis 2.1.4).
+
+    A run is a co-evolution when these seed lists are given (all four); ``world`` must then
+    be ``hexapod`` (or ``none:hexapod``, the physics-free stand-in) and ``seeds`` is unused.
+    Population size, selection, variation and costs apply to each population alike."""
+
+    fore: tuple[SeedRef, ...] = option((), live=False)
+    """Seed nets of the fore-leg population (rail-leg nets; interface neurons are added)."""
+    middle: tuple[SeedRef, ...] = option((), live=False)
+    """Seed nets of the middle-leg population (rail-leg nets; interface neurons are added)."""
+    hind: tuple[SeedRef, ...] = option((), live=False)
+    """Seed nets of the hind-leg population (rail-leg nets; interface neurons are added)."""
+    coupling: tuple[SeedRef, ...] = option((), live=False)
+    """Seed nets of the coupling population: seed:coupling-none, seed:coupling-ipsilateral or a
+    coupling net file."""
+    coupling_mode: str = option("ipsilateral", choices=COUPLING_MODES, live=False)
+    """Which legs the coupling may join: 'ipsilateral' neighbours only, or 'any' two legs."""
+    partners: str = option("best", choices=PARTNER_CHOICES)
+    """Team-mates of each member: the 'best' of each other population (last generation's),
+    'random' ones, or the 'mean' over k random teams."""
+    teams: int = option(3, min=1)
+    """k for partners 'mean': rounds of random teams per generation (each member takes part in
+    at least k teams)."""
+
+    @property
+    def enabled(self) -> bool:
+        """Whether the config asks for a co-evolution (any population's seeds given)."""
+        return bool(self.fore or self.middle or self.hind or self.coupling)
+
+
 @dataclass(frozen=True, kw_only=True)
 class RunConfig:
     world: str = option("rail:hind", live=False)
-    """'rail:fore', 'rail:middle', 'rail:hind', 'hexapod', or 'none' (no physics, see README)."""
+    """'rail:fore', 'rail:middle', 'rail:hind', 'hexapod', or 'none' / 'none:hexapod' (no
+    physics: kinematic stand-ins for one rail leg / the hexapod, see README)."""
     seeds: tuple[SeedRef, ...] = option((SeedRef(net="seed:empty"),), live=False)
     """Start nets: 'seed:NAME', a net file, or {net: ..., params: {...}}; several allowed."""
     scenarios: tuple[str, ...] = option(("flat",), live=False)
@@ -189,6 +226,8 @@ class RunConfig:
     """Variation operators."""
     restrictions: Restrictions = option(factory=Restrictions)
     """Classes of synapses evolution may not create."""
+    coevolution: Coevolution = option(factory=Coevolution)
+    """Co-evolution of fore, middle, hind and coupling populations (hexapod)."""
 
     def at(self, generation: int) -> RunConfig:
         """This config with every schedule replaced by its value at ``generation``."""

@@ -4,7 +4,9 @@ An individual keeps its id, parent id and generation of birth (age = generation 
 for the lineage, and its latest evaluation. Reproduction after selection: an individual
 drawn k >= 1 survives unchanged and adds k - 1 copies, each varied with its own
 generator derived from (run seed, generation, child id), so a child is the same whatever
-order children are made in.
+order children are made in. Co-evolution runs several populations in one run: it passes
+each population's index, which joins the generators' keys, and the synapse rule its
+nets must obey (see :mod:`evo.variation`).
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from evo.config import RunConfig
-from evo.variation import vary
+from evo.variation import SynapseRule, vary
 from nets import Net
 
 VARIATION_STREAM = 2
@@ -46,33 +48,58 @@ class Individual:
         return generation - self.born
 
 
-def variation_rng(run_seed: int, generation: int, child_id: int) -> np.random.Generator:
+def _key(*words: int, population: int | None) -> list[int]:
+    """A seed key, with the population index last (left out for single-population runs).
+
+    numpy's SeedSequence ignores trailing zeros, so population p enters as p + 1: no
+    population shares the generators of another or of a single run."""
+    return list(words) if population is None else [*words, population + 1]
+
+
+def variation_rng(
+    run_seed: int, generation: int, child_id: int, population: int | None = None
+) -> np.random.Generator:
     return np.random.default_rng(
-        np.random.SeedSequence([run_seed, VARIATION_STREAM, generation, child_id])
+        np.random.SeedSequence(
+            _key(run_seed, VARIATION_STREAM, generation, child_id, population=population)
+        )
     )
 
 
-def selection_rng(run_seed: int, generation: int) -> np.random.Generator:
-    return np.random.default_rng(np.random.SeedSequence([run_seed, SELECTION_STREAM, generation]))
+def selection_rng(
+    run_seed: int, generation: int, population: int | None = None
+) -> np.random.Generator:
+    return np.random.default_rng(
+        np.random.SeedSequence(_key(run_seed, SELECTION_STREAM, generation, population=population))
+    )
 
 
-def initial_population(seeds: Sequence[Net], config: RunConfig) -> list[Individual]:
-    """Generation 0: every seed net once, then varied copies of the seeds, in turn, up to N."""
+def initial_population(
+    seeds: Sequence[Net],
+    config: RunConfig,
+    *,
+    population_index: int | None = None,
+    allowed: SynapseRule | None = None,
+) -> list[Individual]:
+    """Generation 0: every seed net once, then varied copies of the seeds, in turn, up to N.
+
+    ``population_index`` and ``allowed`` are for co-evolution, see the module doc."""
     resolved = config.at(0)
-    population = [Individual(id=i + 1, net=net, parent=None, born=0) for i, net in enumerate(seeds)]
-    next_id = len(population) + 1
-    while len(population) < resolved.population.size:
-        source = population[(next_id - 1) % len(seeds)]
+    members = [Individual(id=i + 1, net=net, parent=None, born=0) for i, net in enumerate(seeds)]
+    next_id = len(members) + 1
+    while len(members) < resolved.population.size:
+        source = members[(next_id - 1) % len(seeds)]
         net = vary(
             source.net,
             resolved.variation,
             resolved.restrictions,
             resolved.mode,
-            variation_rng(resolved.seed, 0, next_id),
+            variation_rng(resolved.seed, 0, next_id, population_index),
+            allowed,
         )
-        population.append(Individual(id=next_id, net=net, parent=source.id, born=0))
+        members.append(Individual(id=next_id, net=net, parent=source.id, born=0))
         next_id += 1
-    return population
+    return members
 
 
 def reproduce(
@@ -81,10 +108,14 @@ def reproduce(
     generation: int,
     next_id: int,
     config: RunConfig,
+    *,
+    population_index: int | None = None,
+    allowed: SynapseRule | None = None,
 ) -> tuple[list[Individual], int]:
     """The next population (survivors, then their varied copies) and the next free id.
 
-    ``config`` must be resolved for ``generation`` (the generation being born).
+    ``config`` must be resolved for ``generation`` (the generation being born);
+    ``population_index`` and ``allowed`` are for co-evolution, see the module doc.
     """
     survivors = [ind for ind, k in zip(population, counts, strict=True) if k >= 1]
     children = []
@@ -95,7 +126,8 @@ def reproduce(
                 config.variation,
                 config.restrictions,
                 config.mode,
-                variation_rng(config.seed, generation, next_id),
+                variation_rng(config.seed, generation, next_id, population_index),
+                allowed,
             )
             children.append(Individual(id=next_id, net=net, parent=parent.id, born=generation))
             next_id += 1

@@ -91,14 +91,14 @@ class Evolution:
                 if limit is not None and generation >= limit:
                     state.finished = True
                     self.event(f"finished after generation {state.generation}")
-                    self.store.write_logs(state, list(self.terms))
+                    self.write_logs()
                     self.store.save_checkpoint(state)
                     break
                 self.step(generation)
         except KeyboardInterrupt:
             self.echo("")
             self.event(f"interrupted; last complete generation {state.generation}")
-            self.store.write_logs(state, list(self.terms))
+            self.write_logs()
         self.finish()
         return state
 
@@ -225,19 +225,9 @@ class Evolution:
         }
         if best is not None:
             row.update({f"best_{k}": v for k, v in best.terms.items()})
+        self.extend_row(row, generation)
         state.log_rows.append(row)
-        state.lineage_rows.extend(
-            {
-                "id": ind.id,
-                "parent": ind.parent,
-                "born": ind.born,
-                "hidden": ind.net.size[0],
-                "synapses": ind.net.size[1],
-                "fitness": ind.fitness,
-            }
-            for ind in population
-            if ind.born == generation
-        )
+        state.lineage_rows.extend(self.lineage(generation))
         if best is not None:
             net = replace(
                 best.net,
@@ -251,15 +241,37 @@ class Evolution:
                 },
             )
             self.store.save_best(net, generation)
-        self.store.write_logs(state, list(self.terms))
+        self.write_logs()
         size = f"{row['best_hidden']}/{row['best_synapses']}" if best else "-"
         self.echo(
-            f"gen {generation:4d}  pop {len(population):3d}  best {row['best_fitness']:9.4g}"
+            f"gen {generation:4d}  pop {row['population']:3d}  best {row['best_fitness']:9.4g}"
             f"  mean {row['mean_fitness']:9.4g}  hidden/synapses {size:>7}"
             f"  {seconds:6.1f} s"
         )
         if time.monotonic() - self._last_plot > PLOT_INTERVAL:
             self.plot()
+
+    def extend_row(self, row: dict, generation: int) -> None:
+        """Hook for engines that log more than one population (see evo.coevolution)."""
+
+    def lineage(self, generation: int) -> list[dict]:
+        """Lineage rows of the individuals born in ``generation``."""
+        return [
+            {
+                "id": ind.id,
+                "parent": ind.parent,
+                "born": ind.born,
+                "hidden": ind.net.size[0],
+                "synapses": ind.net.size[1],
+                "fitness": ind.fitness,
+            }
+            for ind in self.state.population
+            if ind.born == generation
+        ]
+
+    def write_logs(self) -> None:
+        """log.csv, lineage.csv and events.log from the run state."""
+        self.store.write_logs(self.state, list(self.terms))
 
     def event(self, message: str) -> None:
         """A line for events.log (written with the next log update) and stderr."""

@@ -7,13 +7,21 @@ the file, the key and what was expected.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from evo.config import RunConfig
+from evo.config import RunConfig, SeedRef
 from evo.configfile import load_config
-from evo.tasks import check_world, interface_of, scenario_names, task_terms
+from evo.tasks import (
+    KINEMATIC_WORLDS,
+    check_world,
+    interface_of,
+    interface_world,
+    scenario_names,
+    task_terms,
+)
 from nets import Net, resolve_net
 from nets.errors import InputError
 from nets.resolve import SEED_PREFIX
@@ -25,7 +33,10 @@ from nets.yamlio import suggest
 class Prepared:
     config: RunConfig
     seeds: list[Net]
+    """Seed nets of a single run (empty for a co-evolution)."""
     config_text: str
+    populations: dict[str, list[Net]] = field(default_factory=dict)
+    """Seed nets per population of a co-evolution (fore, middle, hind, coupling)."""
 
 
 def prepare(path: str | Path, overrides: dict[str, Any] | None = None) -> Prepared:
@@ -33,12 +44,16 @@ def prepare(path: str | Path, overrides: dict[str, Any] | None = None) -> Prepar
     path = Path(path)
     config = load_config(path, overrides)
     check_semantics(config, file=path)
-    seeds = resolve_seeds(config, file=path)
     text = path.read_text(encoding="utf-8")
     if overrides:
         given = ", ".join(f"{k}={v}" for k, v in overrides.items())
         text = f"# command-line overrides: {given}\n" + text
-    return Prepared(config=config, seeds=seeds, config_text=text)
+    if config.coevolution.enabled:
+        from evo.coevolution_setup import resolve_populations
+
+        populations = resolve_populations(config, file=path)
+        return Prepared(config=config, seeds=[], config_text=text, populations=populations)
+    return Prepared(config=config, seeds=resolve_seeds(config, file=path), config_text=text)
 
 
 def check_semantics(config: RunConfig, *, file: str | Path) -> None:
@@ -68,16 +83,24 @@ def check_semantics(config: RunConfig, *, file: str | Path) -> None:
 
 def resolve_seeds(config: RunConfig, *, file: str | Path) -> list[Net]:
     """Build or load every seed net and check it fits the world's sensors and motors."""
-    sensors, motors = interface_of(config.world)
+    return resolve_refs(config.seeds, world=config.world, key="seeds", file=file)
+
+
+def resolve_refs(refs: Sequence[SeedRef], *, world: str, key: str, file: str | Path) -> list[Net]:
+    """Build or load the nets ``refs`` name (a seed's ``world`` parameter defaults to
+    ``world``) and check each has ``world``'s sensors and motors; errors name ``key[i]``."""
+    sensors, motors = interface_of(world)
     nets = []
-    for index, ref in enumerate(config.seeds):
-        key = f"seeds[{index}]"
+    for index, ref in enumerate(refs):
+        where = f"{key}[{index}]"
         params = dict(ref.params)
         try:
             if ref.net.startswith(SEED_PREFIX):
                 spec = seed_spec(ref.net[len(SEED_PREFIX) :])
                 if "world" in spec.defaults and "world" not in params:
-                    params["world"] = "rail" if config.world == "none" else config.world
+                    params["world"] = (
+                        world if world not in KINEMATIC_WORLDS else interface_world(world)
+                    )
             elif not Path(ref.net).exists():
                 raise InputError(f"net file {ref.net} not found; expected a net file or seed:NAME")
             net = resolve_net(ref.net, params)
@@ -86,14 +109,14 @@ def resolve_seeds(config: RunConfig, *, file: str | Path) -> list[Net]:
                 err.message,
                 file=err.file or file,
                 line=err.line,
-                key=key if err.file is None else err.key,
+                key=where if err.file is None else err.key,
             ) from None
         if len(net.inputs) != len(sensors) or len(net.outputs) != len(motors):
             raise InputError(
                 f"{ref} has {len(net.inputs)} inputs and {len(net.outputs)} outputs; the "
-                f"{config.world!r} world needs {len(sensors)} and {len(motors)}",
+                f"{world!r} world needs {len(sensors)} and {len(motors)}",
                 file=file,
-                key=key,
+                key=where,
             )
         nets.append(net)
     return nets

@@ -11,6 +11,8 @@ Layout (``DIR``)::
     events.log       resumes, control changes, failed individuals, interruptions
     best/gen-NNNNN.yaml   best net of each generation
     best.yaml        best net of the last evaluated generation
+    best/POP/gen-NNNNN.yaml, best-POP.yaml   the same per population (co-evolution only,
+                     where best.yaml is the best team's assembled hexapod net)
     fitness.png      best / mean / median fitness over generations
     replay.json      the best net re-run on every scenario: its fitness terms
     replay-trace.csv per-step trace of that replay on the first scenario (when recorded)
@@ -27,6 +29,7 @@ import io
 import os
 import pickle
 import tempfile
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -100,8 +103,9 @@ class RunStore:
     def control(self) -> Path:
         return self.path / "control.yaml"
 
-    def best_of(self, generation: int) -> Path:
-        return self.path / "best" / f"gen-{generation:05d}.yaml"
+    def best_of(self, generation: int, population: str | None = None) -> Path:
+        folder = self.path / "best" if population is None else self.path / "best" / population
+        return folder / f"gen-{generation:05d}.yaml"
 
     # ---- creating and opening ------------------------------------------------------------
     @staticmethod
@@ -145,18 +149,30 @@ class RunStore:
     def save_checkpoint(self, state: RunState) -> None:
         write_bytes_atomic(self.checkpoint, pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
 
-    def write_logs(self, state: RunState, term_columns: list[str]) -> None:
-        columns = [*LOG_COLUMNS, *(f"best_{t}" for t in term_columns)]
-        write_atomic(self / "log.csv", to_csv(state.log_rows, columns))
-        write_atomic(self / "lineage.csv", to_csv(state.lineage_rows, list(LINEAGE_COLUMNS)))
+    def write_logs(
+        self,
+        state: RunState,
+        term_columns: list[str],
+        columns: Sequence[str] = LOG_COLUMNS,
+        lineage_columns: Sequence[str] = LINEAGE_COLUMNS,
+    ) -> None:
+        """log.csv (``columns``, then ``best_<term>``), lineage.csv and events.log."""
+        header = [*columns, *(f"best_{t}" for t in term_columns)]
+        write_atomic(self / "log.csv", to_csv(state.log_rows, header))
+        write_atomic(self / "lineage.csv", to_csv(state.lineage_rows, list(lineage_columns)))
         write_atomic(self / "events.log", "".join(f"{line}\n" for line in state.events))
 
-    def save_best(self, net: Net, generation: int) -> None:
+    def save_best(self, net: Net, generation: int, population: str | None = None) -> None:
+        """best/[POP/]gen-NNNNN.yaml and best.yaml (best-POP.yaml for a population)."""
         from nets import dumps_net
 
         text = dumps_net(net)
-        write_atomic(self.best_of(generation), text)
-        write_atomic(self / "best.yaml", text)
+        target = self.best_of(generation, population)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        write_atomic(target, text)
+        write_atomic(
+            self / ("best.yaml" if population is None else f"best-{population}.yaml"), text
+        )
 
 
 def to_csv(rows: list[dict[str, Any]], columns: list[str]) -> str:

@@ -7,7 +7,9 @@ Two kinds exist:
   ``hexapod``), driven by :func:`sim.executor.run_trial`;
 * :class:`KinematicLegTask` - ``world: none``: no physics at all, a kinematic stand-in
   for one rail leg (see its docstring). It runs a trial in about a millisecond, so it
-  serves fast tests and quick looks at what evolution does with a net's dynamics.
+  serves fast tests and quick looks at what evolution does with a net's dynamics;
+* :class:`KinematicHexapodTask` - ``world: none:hexapod``: six such legs carrying one
+  body, for a hexapod net (fast tests of co-evolution).
 
 Workers build a task once (per process and thread) with :func:`task_for` and reuse it.
 """
@@ -25,6 +27,8 @@ from nets import Net, compile_net
 from nets.interface import LEG_MOTORS, LEG_SENSORS, interface_for
 
 NO_PHYSICS = "none"
+NO_PHYSICS_HEXAPOD = "none:hexapod"
+KINEMATIC_WORLDS = (NO_PHYSICS, NO_PHYSICS_HEXAPOD)
 
 
 class Task(Protocol):
@@ -131,6 +135,74 @@ class KinematicLegTask:
         )
 
 
+class KinematicHexapodTask:
+    """``world: none:hexapod``: six kinematic legs (see :class:`KinematicLegTask`) under one body.
+
+    The net has the hexapod interface (24 sensors, 18 motors, leg after leg R1..L3). Each
+    leg moves as the kinematic rail leg does; the body advances by the mean push of the
+    legs on the ground, but only while at least :attr:`SUPPORT` feet are down (with fewer
+    the body sags and slides back to where it stood). So legs stepping all at once go
+    nowhere, and coordination between legs - what coupling is for - pays off. Same terms
+    as the leg task.
+    """
+
+    terms = KinematicLegTask.terms
+    default_weights: Mapping[str, float] = {"forward_distance": 1.0}
+    STRIDE = KinematicLegTask.STRIDE
+    LAG = KinematicLegTask.LAG
+    SUPPORT = 3
+    LEGS = 6
+
+    def run_trial(
+        self,
+        net: Net,
+        scenario: str,
+        *,
+        steps: int,
+        warmup: int,
+        noise: float,
+        seed: int,
+        record: bool = False,
+    ) -> TrialOutcome:
+        rng = np.random.default_rng(seed)
+        ground = KINEMATIC_GROUND[scenario]
+        controller = compile_net(net)
+        controller.reset()
+        angles = rng.uniform(-0.1, 0.1, (self.LEGS, 3))
+        distance = 0.0
+        motors_seen = np.zeros((steps, self.LEGS * 3))
+        traces: dict[str, list[float]] = {"x": [], "stance_legs": []}
+        for step in range(warmup + steps):
+            contact = np.where(angles[:, 1] < ground, 0.5, 0.0)
+            sensed = np.clip(angles + rng.normal(0.0, noise, angles.shape), -1, 1)
+            sensors = np.column_stack([sensed, contact]).ravel()
+            motors = np.clip(
+                np.asarray(controller.step(sensors)) + rng.normal(0.0, noise, self.LEGS * 3),
+                -1,
+                1,
+            )
+            change = self.LAG * (motors.reshape(self.LEGS, 3) - angles)
+            angles = np.clip(angles + change, -1, 1)
+            if step >= warmup:
+                stance = contact > 0
+                if stance.sum() >= self.SUPPORT:
+                    distance += self.STRIDE * float(change[stance, 0].sum()) / self.LEGS
+                motors_seen[step - warmup] = motors
+                if record:
+                    traces["x"].append(distance)
+                    traces["stance_legs"].append(float(stance.sum()))
+        oscillation = float(np.abs(np.diff(motors_seen, axis=0)).mean()) if steps > 1 else 0.0
+        amplitude = float(motors_seen.std(axis=0).mean())
+        return TrialOutcome(
+            terms={
+                "forward_distance": distance,
+                "oscillation": oscillation,
+                "amplitude": amplitude,
+            },
+            traces=traces if record else None,
+        )
+
+
 # ---- pybullet worlds -----------------------------------------------------------------
 class SimTask:
     """A pybullet world of :mod:`sim`, built once, driven by :func:`sim.executor.run_trial`.
@@ -214,7 +286,7 @@ def sim_terms() -> tuple[str, ...]:
 # ---- lookup and validation (main process, no world is built) ----------------------------
 def check_world(world: str) -> None:
     """InputError unless ``world`` names a known world ('none' or a :mod:`sim` world)."""
-    if world == NO_PHYSICS:
+    if world in KINEMATIC_WORLDS:
         return
     from sim.world import parse_world_name
 
@@ -223,14 +295,14 @@ def check_world(world: str) -> None:
 
 def task_terms(world: str) -> tuple[tuple[str, ...], Mapping[str, float]]:
     """(term names, default weights) of a world's task, without building the world."""
-    if world == NO_PHYSICS:
+    if world in KINEMATIC_WORLDS:
         return KinematicLegTask.terms, KinematicLegTask.default_weights
     return sim_terms(), {"forward_distance": 1.0}
 
 
 def scenario_names(world: str) -> tuple[str, ...]:
     """The scenarios a world offers."""
-    if world == NO_PHYSICS:
+    if world in KINEMATIC_WORLDS:
         return tuple(KINEMATIC_GROUND)
     from scenarios import list_scenarios
 
@@ -239,7 +311,16 @@ def scenario_names(world: str) -> tuple[str, ...]:
 
 def interface_of(world: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
     """(sensor labels, motor labels) a net for this world must have."""
-    return interface_for("rail" if world == NO_PHYSICS else world.split(":", 1)[0])
+    return interface_for(interface_world(world))
+
+
+def interface_world(world: str) -> str:
+    """The world whose sensor and motor layout a net for ``world`` has ('none' -> 'rail')."""
+    if world == NO_PHYSICS:
+        return "rail"
+    if world == NO_PHYSICS_HEXAPOD:
+        return "hexapod"
+    return world.split(":", 1)[0]
 
 
 _local = threading.local()
@@ -251,5 +332,10 @@ def task_for(world: str) -> Task:
     if cache is None:
         cache = _local.tasks = {}
     if world not in cache:
-        cache[world] = KinematicLegTask() if world == NO_PHYSICS else SimTask(world)
+        if world == NO_PHYSICS:
+            cache[world] = KinematicLegTask()
+        elif world == NO_PHYSICS_HEXAPOD:
+            cache[world] = KinematicHexapodTask()
+        else:
+            cache[world] = SimTask(world)
     return cache[world]

@@ -18,11 +18,16 @@ synapses. The rules follow EvoSun (``/shared/reference/ens3.md``):
 Restrictions forbid classes of synapses for every operator that creates synapses:
 nothing out of input neurons (no sensory feedback), no self-connections, no input ->
 output shortcuts. A protected neuron receives no new incoming synapses (its module stays
-as it was), but new synapses may read from it.
+as it was), but new synapses may read from it. A caller may narrow this further with an
+``allowed`` predicate ``(source, target) -> bool`` (a :data:`SynapseRule`): co-evolution
+uses it to give the coupling net only the sensor -> interface synapses its coupling mode
+permits; a rule that admits no synapse to or from hidden neurons also keeps the net
+free of hidden neurons, because an inserted neuron left without synapses is dropped.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 
 import numpy as np
@@ -39,6 +44,9 @@ from evo.config import (
 )
 from nets import Net, Neuron, Synapse
 from nets.edit import next_id
+
+SynapseRule = Callable[[Neuron, Neuron], bool]
+"""An extra condition ``(source, target) -> bool`` on the synapses evolution may create."""
 
 MODES = ("structure", "parameters")
 """``structure``: every operator; ``parameters``: weight and bias change only."""
@@ -74,9 +82,13 @@ def change_biases(net: Net, params: BiasChange, rng: np.random.Generator) -> Net
     return replace(net, neurons=tuple(neurons))
 
 
-def synapse_allowed(source: Neuron, target: Neuron, restrictions: Restrictions) -> bool:
+def synapse_allowed(
+    source: Neuron, target: Neuron, restrictions: Restrictions, allowed: SynapseRule | None = None
+) -> bool:
     """Whether evolution may create the synapse source -> target."""
     if target.role == "input" or target.protected:
+        return False
+    if allowed is not None and not allowed(source, target):
         return False
     if source.id == target.id and restrictions.no_self_connections:
         return False
@@ -89,7 +101,11 @@ def synapse_allowed(source: Neuron, target: Neuron, restrictions: Restrictions) 
 
 
 def insert_synapses(
-    net: Net, params: InsertSynapse, restrictions: Restrictions, rng: np.random.Generator
+    net: Net,
+    params: InsertSynapse,
+    restrictions: Restrictions,
+    rng: np.random.Generator,
+    allowed: SynapseRule | None = None,
 ) -> Net:
     """Add each missing allowed synapse (delay 0) with probability ``params.probability``."""
     existing = {(s.source, s.target) for s in net.synapses if s.delay == 0}
@@ -97,7 +113,7 @@ def insert_synapses(
     for target in net.neurons:
         for source in net.neurons:
             if (source.id, target.id) in existing or not synapse_allowed(
-                source, target, restrictions
+                source, target, restrictions, allowed
             ):
                 continue
             if rng.random() < params.probability:
@@ -106,7 +122,11 @@ def insert_synapses(
 
 
 def insert_neurons(
-    net: Net, params: InsertNeuron, restrictions: Restrictions, rng: np.random.Generator
+    net: Net,
+    params: InsertNeuron,
+    restrictions: Restrictions,
+    rng: np.random.Generator,
+    allowed: SynapseRule | None = None,
 ) -> Net:
     """One draw per existing neuron: maybe add a hidden neuron wired at random to the others."""
     draws = int((rng.random(len(net.neurons)) < params.probability).sum())
@@ -116,9 +136,15 @@ def insert_neurons(
         new = Neuron(next_id(net), "hidden")
         added = []
         for other in net.neurons:
-            if synapse_allowed(other, new, restrictions) and rng.random() < params.connectivity:
+            if (
+                synapse_allowed(other, new, restrictions, allowed)
+                and rng.random() < params.connectivity
+            ):
                 added.append(Synapse(other.id, new.id, float(rng.normal(0.0, params.sigma))))
-            if synapse_allowed(new, other, restrictions) and rng.random() < params.connectivity:
+            if (
+                synapse_allowed(new, other, restrictions, allowed)
+                and rng.random() < params.connectivity
+            ):
                 added.append(Synapse(new.id, other.id, float(rng.normal(0.0, params.sigma))))
         if added:
             net = replace(net, neurons=net.neurons + (new,), synapses=net.synapses + tuple(added))
@@ -170,15 +196,22 @@ def delete_neurons(net: Net, params: DeleteNeuron, rng: np.random.Generator) -> 
 
 
 def vary(
-    net: Net, params: Variation, restrictions: Restrictions, mode: str, rng: np.random.Generator
+    net: Net,
+    params: Variation,
+    restrictions: Restrictions,
+    mode: str,
+    rng: np.random.Generator,
+    allowed: SynapseRule | None = None,
 ) -> Net:
-    """One ENS3 variation step: structural operators (mode ``structure``), then parameters."""
+    """One ENS3 variation step: structural operators (mode ``structure``), then parameters.
+
+    ``allowed`` narrows the synapses the insert operators may create (see the module doc)."""
     if mode not in MODES:
         raise ValueError(f"unknown mode {mode!r}")
     if mode == "structure":
         net = delete_neurons(net, params.delete_neuron, rng)
         net = delete_synapses(net, params.delete_synapse, rng)
-        net = insert_neurons(net, params.insert_neuron, restrictions, rng)
-        net = insert_synapses(net, params.insert_synapse, restrictions, rng)
+        net = insert_neurons(net, params.insert_neuron, restrictions, rng, allowed)
+        net = insert_synapses(net, params.insert_synapse, restrictions, rng, allowed)
     net = change_weights(net, params.weight, rng)
     return change_biases(net, params.bias, rng)
