@@ -307,3 +307,12 @@ def test_short_coevolution_on_the_pybullet_hexapod(tmp_path):
     assert state.generation == 1
     assert all(not t.failed for t in state.population)
     assert "forward_distance" in state.population[0].terms
+
+
+@pytest.mark.parametrize("name", ["hexapod_coevolution", "hexapod_from_rail"])
+def test_shipped_hexapod_coevolution_configs_validate(name):
+    prepared = prepare(Path(__file__).parents[1] / "configs" / f"{name}.yaml")
+    assert set(prepared.populations) == {"fore", "middle", "hind", "coupling"}
+    for leg in ("fore", "middle", "hind"):
+        for net in prepared.populations[leg]:
+            assert {"iface-1", "iface-2"} <= {n.label for n in net.hidden}
