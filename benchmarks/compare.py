@@ -53,40 +53,49 @@ def missing_peers() -> list[str]:
     ]
 
 
-def parse_budgets(items: list[str], tasks: list[str]) -> dict[str, int]:
-    """``['1500']`` -> every task 1500; ``['rail:hind=1500', 'hexapod=200']`` -> per task."""
-    budgets: dict[str, int] = {}
+def parse_per_task(
+    items: list[str], tasks: list[str], flag: str, required: bool = True
+) -> dict[str, int | None]:
+    """``['1500']`` -> every task 1500; ``['rail:hind=1500', 'hexapod=200']`` -> per task.
+
+    A task given no value gets None, or is an error when ``required``.
+    """
+    values: dict[str, int] = {}
     default: int | None = None
     for item in items:
         name, _, value = item.rpartition("=")
         try:
             number = int(value)
         except ValueError:
-            raise SystemExit(f"compare: --budget {item!r}: expected N or TASK=N") from None
+            raise SystemExit(f"compare: {flag} {item!r}: expected N or TASK=N") from None
         if number < 1:
-            raise SystemExit(f"compare: --budget {item!r}: expected at least 1 trial")
+            raise SystemExit(f"compare: {flag} {item!r}: expected a number >= 1")
         if name:
-            budgets[name] = number
+            values[name] = number
         else:
             default = number
     for task in tasks:
-        if task not in budgets:
-            if default is None:
-                raise SystemExit(f"compare: no --budget for task {task!r}")
-            budgets[task] = default
-    return {task: budgets[task] for task in tasks}
+        if task not in values:
+            if default is None and required:
+                raise SystemExit(f"compare: no {flag} for task {task!r}")
+            values[task] = default
+    return {task: values.get(task) for task in tasks}
 
 
-def make_method(name: str, args: argparse.Namespace) -> Any:
-    """The adapter of a method, with the command line's settings."""
+def make_method(name: str, args: argparse.Namespace, population: int | None) -> Any:
+    """The adapter of a method, with the command line's settings (None: its default)."""
     if name == "ens3":
         from benchmarks.peers.ens3_adapter import Ens3Method, Ens3Settings
 
-        return Ens3Method(Ens3Settings(population_size=args.population))
+        if population is None:
+            return Ens3Method()
+        return Ens3Method(Ens3Settings(population_size=population))
     if name == "neat":
         from benchmarks.peers.neat_adapter import NeatMethod, NeatSettings
 
-        return NeatMethod(NeatSettings(pop_size=args.population))
+        if population is None:
+            return NeatMethod()
+        return NeatMethod(NeatSettings(pop_size=population))
     from benchmarks.peers.cma_adapter import CmaMethod, CmaSettings
 
     return CmaMethod(CmaSettings(hidden=args.cma_hidden))
@@ -325,7 +334,12 @@ def main(argv: list[str] | None = None) -> int:
         "--tasks", nargs="+", default=["rail:hind", "hexapod"], choices=sorted(TASKS)
     )
     parser.add_argument("--methods", nargs="+", default=list(METHODS), choices=METHODS)
-    parser.add_argument("--population", type=int, default=30, help="ENS3 N and NEAT pop_size")
+    parser.add_argument(
+        "--population",
+        nargs="+",
+        default=[],
+        help="ENS3 N and NEAT pop_size, N or TASK=N (default: each method's own, 20 and 30)",
+    )
     parser.add_argument("--cma-hidden", type=int, default=2, help="hidden neurons of CMA's net")
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results")
     parser.add_argument("--resume", action="store_true", help="reuse matching runs of compare.json")
@@ -339,7 +353,8 @@ def main(argv: list[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 2
-    budgets = parse_budgets(args.budget, args.tasks)
+    budgets = parse_per_task(args.budget, args.tasks, "--budget")
+    populations = parse_per_task(args.population, args.tasks, "--population", required=False)
     args.out.mkdir(parents=True, exist_ok=True)
     command = "python benchmarks/compare.py " + " ".join(
         shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:])
@@ -370,7 +385,7 @@ def main(argv: list[str] | None = None) -> int:
                         continue
                     started = time.perf_counter()
                     result = run_method(
-                        make_method(method_name, args),
+                        make_method(method_name, args, populations[task_name]),
                         TASKS[task_name],
                         budget=budget,
                         seed=seed,

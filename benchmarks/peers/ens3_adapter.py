@@ -24,6 +24,7 @@ import numpy as np
 from benchmarks.peers.common import BenchTask, Scorer
 from evo.config import (
     BiasChange,
+    Cost,
     DeleteNeuron,
     DeleteSynapse,
     InsertNeuron,
@@ -47,10 +48,11 @@ CONFIG_SOURCE = "<benchmarks/compare.py>"
 class Ens3Settings:
     """ENS3 settings for the benchmark (quickstart's unless noted)."""
 
-    population_size: int = 30
-    """Target population size N."""
-    pressure: float = 0.55
-    """Selection pressure gamma."""
+    population_size: int = 20
+    """Target population size N (quickstart: 30; at these small budgets more generations
+    of a smaller population did better in a 2-seed trial on rail:hind)."""
+    pressure: float = 1.0
+    """Selection pressure gamma (quickstart: 0.55; tuned with ``population_size``)."""
     keep_best: int = 2
     """Elitism."""
     weight_probability: float = 0.3
@@ -67,6 +69,11 @@ class Ens3Settings:
     max_hidden: int = 4
     delete_synapse_probability: float = 0.04
     delete_neuron_probability: float = 0.04
+    cost_neuron: float = 0.0
+    """ENS3's size cost per hidden neuron, used by its selection only: the benchmark
+    records the fitness without it, like every other method's."""
+    cost_synapse: float = 0.0
+    """ENS3's size cost per synapse (selection only, as ``cost_neuron``)."""
 
 
 def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
@@ -85,6 +92,7 @@ def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
         seed=seed,
         generations=None,
         fitness=dict(task.weights),
+        cost=Cost(neuron=settings.cost_neuron, synapse=settings.cost_synapse),
         population=Population(
             size=settings.population_size,
             pressure=settings.pressure,
@@ -127,8 +135,13 @@ class BudgetedEvolution(Evolution):
         fits = self.scorer.budget.nets_that_fit(len(population), self.task)
         evaluated, trials = super().evaluate(population[:fits], config, generation)
         for individual in evaluated:
+            hidden, synapses = individual.net.size
+            # the benchmark's fitness has no size cost: add back what the engine subtracted
+            fitness = (
+                individual.fitness + config.cost.neuron * hidden + config.cost.synapse * synapses
+            )
             self.scorer.budget.used += self.task.trials_per_net
-            self.scorer.recorder.add(self.scorer.budget.used, individual.net, individual.fitness)
+            self.scorer.recorder.add(self.scorer.budget.used, individual.net, fitness)
         return evaluated, trials
 
     def plot(self) -> None:
