@@ -72,3 +72,35 @@ def test_mnn_walks_the_amos_body_forward(amos, mi):
     )
     assert not result.failed and not result.fallen
     assert result.mean_speed > 0.02
+
+
+@pytest.fixture(scope="module")
+def gaits(amos):
+    """One 700-step MNN trial per gait on hard ground (the sweep's own analysis)."""
+    from sim.amos_study import run_gait
+
+    return {
+        mi: run_gait(amos, mi, 0, steps=700, warmup=200, ground="hard") for mi in (0.02, 0.04, 0.18)
+    }
+
+
+def test_stepping_frequency_rises_with_mi_and_follows_the_mnn(gaits):
+    # the MNN's own CTr lifts: 0.42 steps/s at mi 0.02, 0.65 at 0.04, 1.64 at 0.18
+    assert gaits[0.02].step_frequency == pytest.approx(0.42, abs=0.1)
+    assert gaits[0.04].step_frequency < gaits[0.18].step_frequency - 0.7
+    assert gaits[0.18].step_frequency == pytest.approx(1.64, abs=0.25)
+
+
+def test_wave_gait_at_low_mi_and_tripod_at_high_mi(gaits):
+    slow, fast = gaits[0.02], gaits[0.18]
+    assert slow.wave_index > 0.5 and slow.wave_index > fast.wave_index + 0.4
+    assert fast.tripod_index > 0.5 and fast.tripod_index > slow.tripod_index + 0.4
+    assert all(run.speed > 0.003 and not run.fallen for run in gaits.values())
+
+
+def test_stance_from_readings_ignores_rocking_feet():
+    from sim.amos_study import stance_from_readings
+
+    # a stance foot rocking to 0.2 (2 mm up) stays in stance; lifting to 0 is a swing
+    readings = np.array([[1.0, 0.2, 0.8, 0.0, 0.0, 0.3, 0.9, 1.0]]).T
+    assert stance_from_readings(readings)[:, 0].tolist() == [1, 1, 1, 0, 0, 0, 1, 1]

@@ -26,12 +26,19 @@
 #   CTr: AMOS +-75 deg hardware. The reference gives no working range for CTr and FTi;
 #       the full +-75 range put the stance femur (m = -1) 75 deg down and the foot under
 #       the TC joint, so, like TC, they are squeezed (this project's choice, within the
-#       hardware limits): CTr m = -1 (the MNN's stance value) -> femur 20 deg down,
-#       m = +1 (its swing peak) -> 40 deg up.
+#       hardware limits): CTr m = -1 (the MNN's stance value) -> femur 10 deg down,
+#       m = +1 (its swing peak) -> 50 deg up (re-checked after the link-order fix:
+#       -20..40 lifted the feet too little for the mi 0.02-0.06 gaits, wave index 0.39
+#       instead of 0.76 at mi 0.02, and slowed mi 0.18 to 0.09 m/s).
 #   FTi: AMOS 20..130 deg read as the knee's inner angle (180 = straight), i.e. thesis
 #       -70..+40; m = +1 opens the knee. That reading makes the MNN's stance ramps (front
 #       legs flexing, hind legs extending through stance) shorten and lengthen the reach
-#       the way a foot fixed on the ground needs. Working range thesis [-30, 30].
+#       the way a foot fixed on the ground needs. Working range thesis [-3, 3]: the MNN's
+#       FTi outputs are near square waves that flip inside stance; at +-10 deg the flip
+#       shoved the middle feet off the ground (two touch-downs per cycle at mi 0.04-0.10)
+#       and at mi 0.02 the metachronal wave was lost (wave index 0.26); +-3 deg keeps the
+#       knee nearly fixed as the paper's own swing mapping does (eq. 4: O_FTi = -0.02 N -
+#       0.43, i.e. +-1 deg of the AMOS FTi range), and the stepping then follows the MNN.
 # 'limits' are the hardware limits (pybullet joint limits); TC +-70 (middle +-60), CTr
 # +-75, FTi -70..40 (AMOS 20..130).
 
@@ -59,8 +66,16 @@ segments:
 servo:
   max_force: 26.75
   max_velocity: 10.47
-  position_gain: 1.0
+  position_gain: 0.3           # an RC servo yields; see the note below
   velocity_gain: 1.0
+# Servo gain: at pybullet position gain 1.0 the six rigid legs are statically
+# indeterminate position-controlled props: the solver hands the load from foot to foot
+# and every stance foot chattered (about 100 contact touch-downs per leg in 10 s at
+# mi 0.02, where the MNN steps 4 times). 0.3 lets the stance legs share the load (body
+# height sd 0.3-1.1 mm) and still tracks the 0.07 s swing of mi 0.18; 0.1 was too slow
+# for it (hind feet touched down 15 net steps late). 0.005 s physics steps, more solver
+# iterations and compliant foot pads (contact stiffness 2e4-1e5 N/m) did not remove the
+# chatter at gain 1.0 and were not kept.
 
 foot:
   friction: 0.8
@@ -72,16 +87,16 @@ legs:
   fore:
     attach: [0.175, -0.080, 0.0325]
     orientation: 0.0
-    ranges: {TC: [0.0, -50.0], CTr: [-10.0, 50.0], FTi: [-10.0, 10.0]}
+    ranges: {TC: [0.0, -50.0], CTr: [-10.0, 50.0], FTi: [-3.0, 3.0]}
     limits: {TC: [-70.0, 70.0], CTr: [-75.0, 75.0], FTi: [-70.0, 40.0]}
   middle:
     attach: [0.025, -0.080, 0.0325]
     orientation: 0.0
-    ranges: {TC: [30.0, -20.0], CTr: [-10.0, 50.0], FTi: [-10.0, 10.0]}
+    ranges: {TC: [30.0, -20.0], CTr: [-10.0, 50.0], FTi: [-3.0, 3.0]}
     limits: {TC: [-60.0, 60.0], CTr: [-75.0, 75.0], FTi: [-70.0, 40.0]}
   hind:
     attach: [-0.165, -0.080, 0.0325]
     orientation: 0.0
-    ranges: {TC: [60.0, 10.0], CTr: [-10.0, 50.0], FTi: [-10.0, 10.0]}
+    ranges: {TC: [60.0, 10.0], CTr: [-10.0, 50.0], FTi: [-3.0, 3.0]}
     limits: {TC: [-70.0, 70.0], CTr: [-75.0, 75.0], FTi: [-70.0, 40.0]}
 control_period: 0.02          # AMOS: a controller step every 0.019 s (Xiong et al. 2015)
