@@ -48,6 +48,12 @@ class GaitRun:
     tripod_index: float
     wave_index: float
     fallen: bool
+    vaam: bool = False
+    """With the VAAM compliance layer (``hexapod:amos+vaam``)."""
+    stiffness_ctr: float = float("nan")
+    """VAAM only: mean learnt CTr stiffness over the counted stance steps of all legs."""
+    stiffness_fti: float = float("nan")
+    """VAAM only: the same for the FTi joints."""
 
 
 def stance(contacts: np.ndarray, gap: int = 2) -> np.ndarray:
@@ -114,6 +120,13 @@ def run_gait(world, mi: float, repeat: int, *, steps: int, warmup: int, ground: 
     def index(value):
         return float("nan") if value is None else float(value)
 
+    stiffness = [float("nan"), float("nan")]
+    if trace.stiffness is not None:
+        stance_steps = trace.vaam_stance[warmup:]
+        k = trace.stiffness[warmup:]
+        if stance_steps.any():
+            stiffness = [float(k[:, :6][stance_steps].mean()), float(k[:, 6:][stance_steps].mean())]
+
     return GaitRun(
         ground=ground,
         mi=mi,
@@ -127,6 +140,9 @@ def run_gait(world, mi: float, repeat: int, *, steps: int, warmup: int, ground: 
         tripod_index=index(gait.tripod_index),
         wave_index=index(gait.wave_index),
         fallen=result.fallen or result.failed,
+        vaam=world.vaam is not None,
+        stiffness_ctr=stiffness[0],
+        stiffness_fti=stiffness[1],
     )
 
 
@@ -142,11 +158,9 @@ def sweep(
     """Every gait on every ground, ``repeats`` trials each (seeds 0 .. repeats - 1)."""
     from sim.world import make_world
 
-    if vaam:
-        raise InputError("--vaam: the VAAM layer is not built yet (see sim/README_SECTION.md)")
     runs = []
     for ground in grounds:
-        world = make_world("hexapod:amos", ground=ground)
+        world = make_world("hexapod:amos", ground=ground, vaam=vaam)
         for mi in gaits:
             for repeat in range(repeats):
                 runs.append(run_gait(world, mi, repeat, steps=steps, warmup=warmup, ground=ground))
@@ -166,12 +180,12 @@ def write_table(runs: list[GaitRun], path: Path) -> None:
 
 
 def summary(runs: list[GaitRun]) -> list[dict]:
-    """Mean over repeats per (ground, mi)."""
-    keys = sorted({(r.ground, r.mi) for r in runs}, key=lambda k: (k[0], k[1]))
+    """Mean over repeats per (ground, vaam, mi)."""
+    keys = sorted({(r.ground, r.vaam, r.mi) for r in runs})
     rows = []
-    for ground, mi in keys:
-        group = [r for r in runs if r.ground == ground and r.mi == mi]
-        row = {"ground": ground, "mi": mi, "n": len(group)}
+    for ground, vaam, mi in keys:
+        group = [r for r in runs if r.ground == ground and r.vaam == vaam and r.mi == mi]
+        row = {"ground": ground, "vaam": vaam, "mi": mi, "n": len(group)}
         for name in (
             "speed",
             "power",
@@ -181,6 +195,8 @@ def summary(runs: list[GaitRun]) -> list[dict]:
             "tripod_index",
             "wave_index",
             "lateral",
+            "stiffness_ctr",
+            "stiffness_fti",
         ):
             values = np.array([getattr(r, name) for r in group], dtype=float)
             row[name] = float(np.nanmean(values)) if np.isfinite(values).any() else float("nan")
@@ -196,12 +212,13 @@ def plot(rows: list[dict], path: Path) -> None:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.6), dpi=100)
-    for ground in sorted({r["ground"] for r in rows}):
-        group = [r for r in rows if r["ground"] == ground]
+    for ground, vaam in sorted({(r["ground"], r["vaam"]) for r in rows}):
+        group = [r for r in rows if r["ground"] == ground and r["vaam"] == vaam]
         mi = [r["mi"] for r in group]
-        axes[0].plot(mi, [r["cot"] for r in group], "o-", label=ground)
-        axes[1].plot(mi, [r["speed"] for r in group], "o-", label=ground)
-        axes[2].plot(mi, [r["step_frequency"] for r in group], "o-", label=ground)
+        label = ground + (" + VAAM" if vaam else "")
+        axes[0].plot(mi, [r["cot"] for r in group], "o-", label=label)
+        axes[1].plot(mi, [r["speed"] for r in group], "o-", label=label)
+        axes[2].plot(mi, [r["step_frequency"] for r in group], "o-", label=label)
     for ax, label in zip(
         axes, ("cost of transport", "speed [m/s]", "step frequency [1/s]"), strict=True
     ):
@@ -225,7 +242,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     cot.add_argument("--repeats", type=int, default=1, help="trials per gait and ground")
     cot.add_argument("--steps", type=int, default=700, help="net steps per trial (50 Hz)")
     cot.add_argument("--warmup", type=int, default=200, help="net steps not counted")
-    cot.add_argument("--vaam", action="store_true", help="with the VAAM layer (not built yet)")
+    cot.add_argument(
+        "--vaam", action="store_true", help="with the VAAM compliance layer (hexapod:amos+vaam)"
+    )
     cot.add_argument(
         "--out", required=True, metavar="DIR", help="writes runs.csv, cot.csv, cot.png"
     )
@@ -261,14 +280,16 @@ def cmd_cot(args: argparse.Namespace) -> int:
             )
     plot(rows, out / "cot.png")
     print(
-        f"{'ground':<6} {'mi':>5} {'v m/s':>7} {'P W':>7} {'COT':>7} {'f 1/s':>6} "
-        f"{'duty':>5} {'tripod':>7} {'wave':>7} {'drift m':>8}"
+        f"{'ground':<6} {'vaam':>4} {'mi':>5} {'v m/s':>7} {'P W':>7} {'COT':>7} {'f 1/s':>6} "
+        f"{'duty':>5} {'tripod':>7} {'wave':>7} {'drift m':>8} {'K_CTr':>6} {'K_FTi':>6}"
     )
     for r in rows:
         print(
-            f"{r['ground']:<6} {r['mi']:5.2f} {r['speed']:7.3f} {r['power']:7.2f} "
+            f"{r['ground']:<6} {'yes' if r['vaam'] else 'no':>4} {r['mi']:5.2f} "
+            f"{r['speed']:7.3f} {r['power']:7.2f} "
             f"{r['cot']:7.2f} {r['step_frequency']:6.2f} {r['duty_factor']:5.2f} "
-            f"{r['tripod_index']:7.2f} {r['wave_index']:7.2f} {r['lateral']:8.2f}"
+            f"{r['tripod_index']:7.2f} {r['wave_index']:7.2f} {r['lateral']:8.2f} "
+            f"{r['stiffness_ctr']:6.2f} {r['stiffness_fti']:6.2f}"
         )
     print(f"wrote {out / 'runs.csv'}, {out / 'cot.csv'}, {out / 'cot.png'}")
     return 0

@@ -28,11 +28,26 @@ class Trace:
     motor_labels: tuple[str, ...]
     neuron_labels: tuple[str, ...]
     leg_labels: tuple[str, ...]
+    stiffness: np.ndarray | None = None
+    """With the VAAM layer (``sim.vaam``): the 12 learnt stiffnesses after each step, CTr
+    R1..L3 then FTi R1..L3 (``stiffness_labels``); None without it."""
+    foot_force: np.ndarray | None = None
+    """With the VAAM layer: each foot's normal force scaled to [0, 1] as the learners use it."""
+    predicted_force: np.ndarray | None = None
+    """With the VAAM layer: the forward models' predicted foot force (eq. 10)."""
+    vaam_stance: np.ndarray | None = None
+    """With the VAAM layer: the legs it treats as in stance (TC command falling)."""
+
+    @property
+    def stiffness_labels(self) -> tuple[str, ...]:
+        """Column names of :attr:`stiffness`: 'K:CR1' .. 'K:CL3', 'K:FR1' .. 'K:FL3'."""
+        return tuple(f"K:{m}" for m in self.motor_labels[6:18])
 
     @classmethod
     def allocate(cls, world, compiled, steps: int) -> Trace:
         net = compiled.net
         n_legs = len(world.legs)
+        vaam = getattr(world, "vaam", None) is not None
         return cls(
             time=np.zeros(steps),
             sensors=np.zeros((steps, world.n_sensors)),
@@ -49,6 +64,10 @@ class Trace:
                 for neuron in net.neurons
             ),
             leg_labels=tuple(spec.label for spec in world.legs),
+            stiffness=np.zeros((steps, 12)) if vaam else None,
+            foot_force=np.zeros((steps, n_legs)) if vaam else None,
+            predicted_force=np.zeros((steps, n_legs)) if vaam else None,
+            vaam_stance=np.zeros((steps, n_legs), dtype=bool) if vaam else None,
         )
 
     def record(self, t: int, world, compiled, motors: np.ndarray) -> None:
@@ -59,6 +78,12 @@ class Trace:
         self.body_orientation[t] = world.body_orientation
         self.foot_contacts[t] = world.foot_contacts
         self.foot_readings[t] = world.foot_readings
+        if self.stiffness is not None:
+            layer = world.vaam
+            self.stiffness[t] = layer.stiffness
+            self.foot_force[t] = layer.force
+            self.predicted_force[t] = layer.prediction
+            self.vaam_stance[t] = layer.stance
 
     def trimmed(self, steps: int) -> Trace:
         """The first ``steps`` rows (a failed trial stops early)."""
@@ -75,6 +100,9 @@ class Trace:
                 "foot_readings",
             )
         }
+        for name in ("stiffness", "foot_force", "predicted_force", "vaam_stance"):
+            value = getattr(self, name)
+            arrays[name] = None if value is None else value[:steps]
         return Trace(
             **arrays,
             sensor_labels=self.sensor_labels,
@@ -101,6 +129,7 @@ class Trace:
             + [f"motor:{m}" for m in self.motor_labels]
             + [f"neuron:{n}" for n in self.neuron_labels]
             + [f"contact:{leg}" for leg in self.leg_labels]
+            + (list(self.stiffness_labels) if self.stiffness is not None else [])
         )
 
     def write_csv(self, path: str | Path) -> None:
@@ -115,6 +144,7 @@ class Trace:
                 self.motors,
                 self.neurons,
                 self.foot_contacts.astype(float),
+                *([self.stiffness] if self.stiffness is not None else []),
             ]
         )
         with open(path, "w", newline="", encoding="utf-8") as handle:

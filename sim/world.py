@@ -48,6 +48,7 @@ from sim.robot import (
     mid_posture,
 )
 from sim.terrain import Terrain, build_terrain
+from sim.vaam import VaamLayer
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -82,6 +83,10 @@ class WorldOptions:
     creeps (a rail leg holding a stance posture slid 6 mm/s with 2.2 of 3.2 uf friction)."""
     gui: bool = False
     """Open the pybullet window (needs a display)."""
+    vaam: bool = False
+    """Put the VAAM compliance layer with dual-rate stiffness learning (``sim.vaam``)
+    between the net's motor outputs and the servos; AMOS-interface worlds only. Also
+    selected by the name suffix ``+vaam`` (``hexapod:amos+vaam``)."""
     ground: str = "hard"
     """Ground contact: 'hard' (Bullet's rigid contact) or 'soft' (compliant: contact
     stiffness SOFT_GROUND_STIFFNESS and damping SOFT_GROUND_DAMPING on every terrain body,
@@ -188,6 +193,20 @@ class World:
         self._sent_targets: list[float] = [float("nan")] * self.n_motors
         self._rng = np.random.default_rng(0)
         self.physics_steps_per_net_step = max(1, round(morph.control_period / options.time_step))
+        self.vaam: VaamLayer | None = None
+        if options.vaam:
+            if not self.amos:
+                raise InputError(
+                    f"the VAAM layer needs an AMOS-interface world (hexapod:amos), not {name}",
+                    key="vaam",
+                )
+            span = np.degrees(np.abs(self._half_span))
+            self.vaam = VaamLayer(
+                ctr_scale=span[6:12],
+                fti_scale=span[12:18],
+                control_period=self.physics_steps_per_net_step * options.time_step,
+                force_full_scale=morph.total_mass * options.gravity / len(legs),
+            )
         self.start_x = max(foot_point(morph, s, mid_posture(morph, s))[0] for s in legs)
         self._setup_engine()
 
@@ -274,6 +293,8 @@ class World:
         )
         self._configure_robot()
         self.motor_command[:] = 0.0
+        if self.vaam is not None:
+            self.vaam.reset()
         self._sent_targets = [float("nan")] * self.n_motors  # a new body has no targets yet
         self._send_targets(np.zeros(self.n_motors))
         self._read_state()
@@ -333,9 +354,10 @@ class World:
         return s
 
     def act(self, motors: np.ndarray) -> None:
-        """Servo targets from motor values in [-1, 1] (noise added, then clipped)."""
+        """Servo targets from motor values in [-1, 1] (noise added, then clipped); with the
+        VAAM layer the net's outputs pass through it first (foot forces of the last step)."""
         command = self.motor_command
-        command[:] = motors
+        command[:] = motors if self.vaam is None else self.vaam.apply(motors, self.foot_forces)
         if self.noise > 0:
             buf = self._noise_buf[: self.n_motors]
             self._rng.standard_normal(out=buf)
@@ -375,11 +397,36 @@ class World:
             )
 
     def step(self, n: int = 10) -> None:
-        """Advance ``n`` physics steps, then read the state once."""
+        """Advance ``n`` physics steps, then read the state once.
+
+        With the VAAM layer ``foot_forces`` is the mean over the ``n`` physics steps (a
+        force sensor integrates; the last step alone flickers between 0 and twice the
+        load as rigid feet share the weight)."""
         c = self.client
+        if self.vaam is not None and n > 1:
+            total = np.zeros(len(self.legs))
+            for _ in range(n - 1):
+                p.stepSimulation(physicsClientId=c)
+                total += self._contact_forces()
+            p.stepSimulation(physicsClientId=c)
+            self._read_state()
+            self.foot_forces += total
+            self.foot_forces /= n
+            return
         for _ in range(n):
             p.stepSimulation(physicsClientId=c)
         self._read_state()
+
+    def _contact_forces(self) -> np.ndarray:
+        """Sum of the contact normal forces on each foot now (N)."""
+        robot = self.robot
+        assert robot is not None
+        forces = np.zeros(len(self.legs))
+        feet = robot.feet
+        for contact in p.getContactPoints(bodyA=robot.body_id, physicsClientId=self.client):
+            if contact[2] != robot.body_id and contact[3] in feet:
+                forces[feet.index(contact[3])] += contact[9]
+        return forces
 
     def step_physics_only(self, n: int) -> None:
         """Advance without reading state (benchmarks: the raw physics cost)."""
@@ -554,7 +601,8 @@ def parse_world_name(name: str) -> tuple[str, str]:
 
 
 def make_world(name: str, *, morphology: str | None = None, **options) -> World:
-    """Build a world by name: ``rail:fore|middle|hind``, ``hexapod`` or ``hexapod:MORPH``.
+    """Build a world by name: ``rail:fore|middle|hind``, ``hexapod`` or ``hexapod:MORPH``,
+    optionally with ``+vaam`` (the option ``vaam=True``).
 
     Keyword options are :class:`WorldOptions` fields; an unknown one is an InputError.
     """
@@ -566,6 +614,14 @@ def make_world(name: str, *, morphology: str | None = None, **options) -> World:
                 f"expected one of {', '.join(fields)}",
                 key=key,
             )
+    name, _, suffix = str(name).partition("+")
+    for flag in filter(None, suffix.split("+")):
+        if flag != "vaam":
+            raise InputError(
+                f"unknown world suffix +{flag}{suggest(flag, ['vaam'])}; expected +vaam",
+                key="world",
+            )
+        options["vaam"] = True
     world_options = replace(WorldOptions(), **options)
     if world_options.ground not in GROUNDS:
         raise InputError(
@@ -581,7 +637,8 @@ def make_world(name: str, *, morphology: str | None = None, **options) -> World:
     kind, arg = parse_world_name(name)
     if kind == "rail":
         return RailWorld(arg, load_morphology(morphology or "thesis"), world_options)
-    return HexapodWorld(load_morphology(morphology or arg), world_options, name=name)
+    full = name + ("+vaam" if world_options.vaam else "")
+    return HexapodWorld(load_morphology(morphology or arg), world_options, name=full)
 
 
 def has_display() -> bool:

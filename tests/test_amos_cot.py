@@ -51,3 +51,13 @@ def test_mnn_walks_forward_at_all_nine_gaits_and_faster_at_higher_mi():
     speeds = [run.speed for run in runs]
     assert min(speeds) > 0.003, speeds  # mi 0.02 creeps at 0.007 m/s
     assert np.mean(speeds[-3:]) > 2 * np.mean(speeds[:3])
+
+
+def test_cot_command_runs_with_the_vaam_layer(tmp_path):
+    from evo.cli import main
+
+    args = ["cot", "--vaam", "--gaits", "0.14", "--grounds", "hard", "--steps", "300"]
+    assert main([*args, "--warmup", "150", "--out", str(tmp_path)]) == 0
+    rows = list(csv.DictReader(open(tmp_path / "cot.csv", encoding="utf-8")))
+    assert rows[0]["vaam"] == "True" and float(rows[0]["speed"]) > 0.02
+    assert 5.0 < float(rows[0]["stiffness_ctr"]) < 30.0
