@@ -114,6 +114,7 @@ class Coevolution(Evolution):
     """Runs generations of a co-evolution run directory (see the module doc)."""
 
     state: CoevolutionState
+    unit = "team"
 
     def step(self, generation: int) -> None:
         """Make, evaluate and record one generation of all four populations (then checkpoint)."""

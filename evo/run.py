@@ -59,6 +59,9 @@ def weights_of(config: RunConfig) -> dict[str, float]:
 class Evolution:
     """Runs generations of one run directory until the limit, a stop, or Ctrl-C."""
 
+    unit = "individual"
+    """What the evaluated entries of ``state.population`` are called in events.log."""
+
     def __init__(
         self,
         store: RunStore,
@@ -178,7 +181,7 @@ class Evolution:
         for ind in population:
             value, terms, error = self._fitness(ind, reports[ind.id], weights, config)
             if error:
-                self.event(f"generation {generation}: individual {ind.id} failed: {error}")
+                self.event(f"generation {generation}: {self.unit} {ind.id} failed: {error}")
             evaluated.append(replace(ind, fitness=value, terms=terms, error=error))
         return evaluated, len(jobs)
 
