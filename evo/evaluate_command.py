@@ -14,6 +14,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="evaluate nets across scenarios, repeats with fresh noise (no evolution)",
     )
     parser.add_argument("nets", nargs="+", metavar="NET", help="net files or seed:NAME")
+    parser.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="parameter of every seed:NAME net (repeatable)",
+    )
     parser.add_argument("--world", required=True, help="rail:fore|middle|hind, hexapod or none")
     parser.add_argument(
         "--scenarios",
@@ -41,13 +48,14 @@ def evaluate_command(args: argparse.Namespace) -> int:
     from evo.netevaluator import evaluate_nets, format_table, resolve_scenarios
     from nets import resolve_net
     from nets.errors import InputError
+    from nets.resolve import SEED_PREFIX
 
     if args.jobs < 1:
         raise InputError(f"--jobs must be >= 1, got {args.jobs}")
     nets = {}
     for ref in args.nets:
         name = ref if ref not in nets else f"{ref}#{len(nets)}"
-        nets[name] = resolve_net(ref)
+        nets[name] = resolve_net(ref, args.param if ref.startswith(SEED_PREFIX) else None)
     scenarios = resolve_scenarios(args.world, args.scenarios)
     total = len(nets) * len(scenarios) * max(args.repeats, 0)
     with tqdm(

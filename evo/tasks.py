@@ -320,7 +320,7 @@ def interface_world(world: str) -> str:
         return "rail"
     if world == NO_PHYSICS_HEXAPOD:
         return "hexapod"
-    return world.split(":", 1)[0]
+    return world  # interface_for knows 'rail:LEG', 'hexapod' and morphologies like 'hexapod:amos'
 
 
 _local = threading.local()

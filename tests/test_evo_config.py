@@ -162,3 +162,11 @@ def test_describe_config_prints_the_reference_table(capsys):
 def test_shipped_configs_are_valid(name):
     prepared = prepare(ROOT / "configs" / f"{name}.yaml")
     assert prepared.config.world.startswith("rail:")
+
+
+def test_amos_seed_config_is_valid_and_keeps_the_amos_interface():
+    prepared = prepare(ROOT / "configs" / "amos_seed.yaml")
+    assert prepared.config.world == "hexapod:amos"
+    assert prepared.config.mode == "parameters"
+    (seed_net,) = prepared.seeds
+    assert (len(seed_net.inputs), len(seed_net.outputs)) == (25, 19)
