@@ -39,7 +39,14 @@ import numpy as np  # noqa: E402
 
 from benchmarks.peers.common import TASKS, Evaluation, RunResult  # noqa: E402
 
-METHODS = ("ens3", "neat", "cma")
+METHODS = ("ens3", "ens3-cost", "neat", "cma")
+"""Every method the benchmark knows, in table order."""
+DEFAULT_METHODS = ("ens3", "neat", "cma")
+ENS3_VARIANTS = ("ens3", "ens3-cost")
+PEERS = ("neat", "cma")
+COLORS = {"ens3": "tab:red", "ens3-cost": "tab:orange", "neat": "tab:blue", "cma": "tab:green"}
+ENS3_COST = {"cost_neuron": 0.02, "cost_synapse": 0.005}
+"""ens3-cost: ENS3 with EvoSun-style size costs in its selection (not in the recorded fitness)."""
 PEER_PACKAGES = {"neat": "neat-python", "cma": "cma"}
 """Import name -> distribution name of the optional peers."""
 NOTES_MARKER = "<!-- notes: text below this line is kept when the table is regenerated -->"
@@ -84,12 +91,13 @@ def parse_per_task(
 
 def make_method(name: str, args: argparse.Namespace, population: int | None) -> Any:
     """The adapter of a method, with the command line's settings (None: its default)."""
-    if name == "ens3":
+    if name in ENS3_VARIANTS:
         from benchmarks.peers.ens3_adapter import Ens3Method, Ens3Settings
 
-        if population is None:
-            return Ens3Method()
-        return Ens3Method(Ens3Settings(population_size=population))
+        options: dict[str, Any] = dict(ENS3_COST) if name == "ens3-cost" else {}
+        if population is not None:
+            options["population_size"] = population
+        return Ens3Method(Ens3Settings(**options), name=name)
     if name == "neat":
         from benchmarks.peers.neat_adapter import NeatMethod, NeatSettings
 
@@ -104,8 +112,8 @@ def make_method(name: str, args: argparse.Namespace, population: int | None) -> 
 # ---- results file ----------------------------------------------------------------------
 def result_to_dict(result: RunResult) -> dict[str, Any]:
     data = asdict(result)
-    data["evaluations"] = [
-        [e.trials_used, e.fitness, e.hidden, e.synapses] for e in result.evaluations
+    data["evaluations"] = [  # rows, not objects, and 6 digits: the file stays small
+        [e.trials_used, round(e.fitness, 6), e.hidden, e.synapses] for e in result.evaluations
     ]
     return data
 
@@ -175,30 +183,39 @@ def method_rows(task: str, runs: list[RunResult], budget: int) -> list[dict[str,
     return rows
 
 
-def verdict(rows: list[dict[str, Any]]) -> str:
-    """Whether ENS3 met the issue's goal on a task, in one sentence."""
+def verdict(rows: list[dict[str, Any]], variant: str = "ens3") -> str:
+    """Whether an ENS3 variant met the issue's goal on a task, in one sentence.
+
+    Goal: median best fitness at the budget at least the best peer's, and a smaller median
+    best net (hidden neurons + synapses) than NEAT's. The re-test medians are quoted too.
+    """
     by = {row["method"]: row for row in rows}
-    if "ens3" not in by or len(by) < 2:
-        return "Goal not assessed (ENS3 and at least one peer are needed)."
-    ens3 = by["ens3"]["best"][0]
-    peers = {m: row["best"][0] for m, row in by.items() if m != "ens3"}
-    best_peer = max(peers, key=lambda m: peers[m] if math.isfinite(peers[m]) else -math.inf)
-    fit_ok = ens3 >= peers[best_peer]
+    peers = {m: by[m] for m in PEERS if m in by}
+    if variant not in by or not peers:
+        return f"{variant}: goal not assessed (it and at least one peer are needed)."
+    mine = by[variant]
+    best_peer = max(peers, key=lambda m: _or_low(peers[m]["best"][0]))
+    fit_ok = mine["best"][0] >= peers[best_peer]["best"][0]
     parts = [
-        f"fitness: ENS3 median {fmt(ens3)} vs best peer ({best_peer}) {fmt(peers[best_peer])}"
-        f" -> {'met' if fit_ok else 'NOT met'}"
+        f"fitness {fmt(mine['best'][0])} vs best peer ({best_peer}) "
+        f"{fmt(peers[best_peer]['best'][0])} -> {'met' if fit_ok else 'NOT met'} "
+        f"(re-test {fmt(mine['retest'][0])} vs {fmt(peers[best_peer]['retest'][0])})"
     ]
     size_ok = True
     if "neat" in by:
-        ens3_size = by["ens3"]["hidden"][0] + by["ens3"]["synapses"][0]
+        my_size = mine["hidden"][0] + mine["synapses"][0]
         neat_size = by["neat"]["hidden"][0] + by["neat"]["synapses"][0]
-        size_ok = ens3_size < neat_size
+        size_ok = my_size < neat_size
         parts.append(
-            f"size: ENS3 median {fmt(ens3_size, 1)} neurons+synapses vs NEAT {fmt(neat_size, 1)}"
+            f"size {fmt(my_size, 1)} neurons+synapses vs NEAT {fmt(neat_size, 1)}"
             f" -> {'met' if size_ok else 'NOT met'}"
         )
-    goal = "**Goal met.**" if fit_ok and size_ok else "**Goal not met.**"
-    return f"{goal} " + "; ".join(parts) + "."
+    goal = "goal met" if fit_ok and size_ok else "goal NOT met"
+    return f"**{variant}: {goal}**: " + "; ".join(parts) + "."
+
+
+def _or_low(value: float) -> float:
+    return value if math.isfinite(value) else -math.inf
 
 
 def quart(q: tuple[float, float, float], digits: int = 3) -> str:
@@ -254,7 +271,11 @@ def markdown(
                 f"| {fmt(row['hidden'][0], 1)} | {fmt(row['synapses'][0], 1)} "
                 f"| {fmt(row['seconds'][0], 0)} |"
             )
-        lines += ["", verdict(rows), "", "Settings:", ""]
+        lines.append("")
+        for variant in ENS3_VARIANTS:
+            if any(row["method"] == variant for row in rows):
+                lines += [verdict(rows, variant), ""]
+        lines += ["Settings:", ""]
         for method in METHODS:
             mine = [r for r in runs if r.method == method]
             if mine:
@@ -275,7 +296,8 @@ def plot_curves(results: list[RunResult], budgets: dict[str, int], path: Path) -
     figure, axes = plt.subplots(1, max(1, len(tasks)), figsize=(4.2 * max(1, len(tasks)), 3.2))
     axes = np.atleast_1d(axes)
     for axis, task in zip(axes, tasks, strict=False):
-        for method, color in zip(METHODS, ("tab:red", "tab:blue", "tab:green"), strict=True):
+        for method in METHODS:
+            color = COLORS[method]
             runs = [r for r in results if r.task == task and r.method == method]
             if not runs:
                 continue
@@ -313,6 +335,14 @@ def write_report(
     table.write_text(text, encoding="utf-8")
 
 
+def report_budgets(results: list[RunResult], budgets: dict[str, int]) -> dict[str, int]:
+    """The tasks and budgets to report: this command's, then earlier runs' (with --resume)."""
+    merged = dict(budgets)
+    for result in results:
+        merged.setdefault(result.task, result.budget)
+    return merged
+
+
 def progress_line(result: RunResult, seconds: float) -> str:
     """One line per finished run, for the log."""
     return (
@@ -333,7 +363,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--tasks", nargs="+", default=["rail:hind", "hexapod"], choices=sorted(TASKS)
     )
-    parser.add_argument("--methods", nargs="+", default=list(METHODS), choices=METHODS)
+    parser.add_argument("--methods", nargs="+", default=list(DEFAULT_METHODS), choices=METHODS)
     parser.add_argument(
         "--population",
         nargs="+",
@@ -394,9 +424,9 @@ def main(argv: list[str] | None = None) -> int:
                     results.append(result)
                     print(progress_line(result, time.perf_counter() - started), flush=True)
                     save_results(data_path, results, " && ".join(commands))
-                    write_report(args.out, results, budgets, commands)
+                    write_report(args.out, results, report_budgets(results, budgets), commands)
     save_results(data_path, results, " && ".join(commands))
-    write_report(args.out, results, budgets, commands)
+    write_report(args.out, results, report_budgets(results, budgets), commands)
     print(f"wrote {args.out / 'compare.md'}", flush=True)
     return 0
 

@@ -119,3 +119,21 @@ def test_compare_writes_table_plot_and_curves(tmp_path) -> None:
     assert (tmp_path / "compare.png").stat().st_size > 0
     runs = compare.load_results(tmp_path / "compare.json")
     assert {r.method for r in runs} == {"ens3", "neat", "cma"}
+
+
+def test_verdict_fails_the_goal_when_ens3_fits_better_but_its_net_is_larger() -> None:
+    def row(method: str, best: float, hidden: int, synapses: int) -> dict:
+        return {
+            "method": method,
+            "best": (best, best, best),
+            "retest": (best, best, best),
+            "hidden": (float(hidden), 0.0, 0.0),
+            "synapses": (float(synapses), 0.0, 0.0),
+        }
+
+    rows = [row("ens3", 2.0, 2, 30), row("neat", 1.5, 0, 13), row("cma", 1.8, 2, 45)]
+    text = compare.verdict(rows)
+    assert "goal NOT met" in text
+    assert "best peer (cma)" in text and "-> met" in text and "-> NOT met" in text
+    rows[0] = row("ens3", 2.0, 1, 10)
+    assert "goal met" in compare.verdict(rows)
