@@ -20,7 +20,7 @@ from evo.run import Evolution, start_run
 from evo.setup import prepare
 from evo.store import RunState, RunStore, read_log
 from nets.errors import InputError
-from nets.netfile import write_atomic
+from nets.files import write_atomic
 
 
 def evolve(

@@ -14,7 +14,7 @@ import numpy as np
 
 from evo.store import RunState, RunStore, to_csv
 from evo.tasks import task_for
-from nets.netfile import write_atomic
+from nets.files import write_atomic
 
 REPLAY_STREAM = 3
 

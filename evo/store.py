@@ -26,9 +26,7 @@ from __future__ import annotations
 
 import csv
 import io
-import os
 import pickle
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -38,7 +36,7 @@ from evo.config import RunConfig
 from evo.population import Individual
 from nets import Net
 from nets.errors import InputError
-from nets.netfile import write_atomic
+from nets.files import write_atomic
 
 LOG_COLUMNS = (
     "generation",
@@ -124,7 +122,7 @@ class RunStore:
         (self.path / "best").mkdir(exist_ok=True)
         write_atomic(self / "config.yaml", config_text)
         write_atomic(self.control, control_text)
-        write_bytes_atomic(self.setup, pickle.dumps(state))
+        write_atomic(self.setup, pickle.dumps(state))
 
     @classmethod
     def open(cls, path: str | Path, key: str | None = "--resume") -> tuple[RunStore, RunState]:
@@ -147,7 +145,7 @@ class RunStore:
 
     # ---- writing ---------------------------------------------------------------------
     def save_checkpoint(self, state: RunState) -> None:
-        write_bytes_atomic(self.checkpoint, pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
+        write_atomic(self.checkpoint, pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
 
     def write_logs(
         self,
@@ -188,20 +186,6 @@ def _cell(value: Any) -> Any:
     if isinstance(value, float):
         return f"{value:.6g}"
     return "" if value is None else value
-
-
-def write_bytes_atomic(path: Path, data: bytes) -> None:
-    """Write bytes so readers see the old file or the complete new one, never a part."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def read_log(path: str | Path) -> list[dict[str, str]]:
