@@ -21,7 +21,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         metavar="KEY=VALUE",
         help="parameter of every seed:NAME net (repeatable)",
     )
-    parser.add_argument("--world", required=True, help="rail:fore|middle|hind, hexapod or none")
+    parser.add_argument(
+        "--world", required=True, help="rail:fore|middle|hind, hexapod, none or none:hexapod"
+    )
     parser.add_argument(
         "--scenarios",
         nargs="+",
