@@ -22,37 +22,18 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from evo.evaluate import Evaluator, TrialJob, trial_seed  # noqa: E402
+from evo.evaluate import Evaluator  # noqa: E402
 from evo.population import initial_population  # noqa: E402
-from evo.run import Evolution, start_run  # noqa: E402
+from evo.run import Evolution, generation_jobs, start_run  # noqa: E402
 from evo.setup import prepare  # noqa: E402
-
-
-def generation_jobs(config, population, generation: int) -> list[TrialJob]:
-    return [
-        TrialJob(
-            individual=ind.id,
-            world=config.world,
-            net=ind.net,
-            scenario=scenario,
-            trial=trial,
-            steps=config.steps,
-            warmup=config.warmup,
-            noise=config.noise,
-            seed=trial_seed(config.seed, generation, ind.id, s, trial),
-        )
-        for ind in population
-        for s, scenario in enumerate(config.scenarios)
-        for trial in range(config.trials)
-    ]
 
 
 def trials_per_second(jobs: int, config, population) -> tuple[float, int]:
     with Evaluator(jobs=jobs) as evaluator:
-        list(evaluator.run(generation_jobs(config, population, 0)))  # worlds built here
+        list(evaluator.run(generation_jobs(population, config, 0)))  # worlds built here
         best = float("inf")
         for generation in (1, 2, 3):  # best of three: the machine may be shared
-            work = generation_jobs(config, population, generation)
+            work = generation_jobs(population, config, generation)
             started = time.perf_counter()
             reports = list(evaluator.run(work))
             best = min(best, time.perf_counter() - started)

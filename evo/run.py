@@ -51,6 +51,29 @@ def start_run(prepared: Prepared, out: str | Path) -> tuple[RunStore, RunState]:
     return store, state
 
 
+def generation_jobs(
+    population: list[Individual], config: RunConfig, generation: int
+) -> list[TrialJob]:
+    """Every trial of a generation: individuals x scenarios x trials, seeded by their
+    coordinates (the evaluation the loop runs, and the benchmark times)."""
+    return [
+        TrialJob(
+            individual=ind.id,
+            world=config.world,
+            net=ind.net,
+            scenario=scenario,
+            trial=trial,
+            steps=config.steps,
+            warmup=config.warmup,
+            noise=config.noise,
+            seed=trial_seed(config.seed, generation, ind.id, s, trial),
+        )
+        for ind in population
+        for s, scenario in enumerate(config.scenarios)
+        for trial in range(config.trials)
+    ]
+
+
 def weights_of(config: RunConfig) -> dict[str, float]:
     _, defaults = task_terms(config.world)
     return dict(config.fitness) if config.fitness else dict(defaults)
@@ -142,22 +165,7 @@ class Evolution:
     def evaluate(
         self, population: list[Individual], config: RunConfig, generation: int
     ) -> tuple[list[Individual], int]:
-        jobs = [
-            TrialJob(
-                individual=ind.id,
-                world=config.world,
-                net=ind.net,
-                scenario=scenario,
-                trial=trial,
-                steps=config.steps,
-                warmup=config.warmup,
-                noise=config.noise,
-                seed=trial_seed(config.seed, generation, ind.id, s, trial),
-            )
-            for ind in population
-            for s, scenario in enumerate(config.scenarios)
-            for trial in range(config.trials)
-        ]
+        jobs = generation_jobs(population, config, generation)
         reports: dict[int, list[TrialReport]] = {ind.id: [] for ind in population}
         best = -math.inf
         bar = self._bar(len(jobs), generation)
