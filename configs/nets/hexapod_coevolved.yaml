@@ -1,0 +1,411 @@
+ens3-net: 1
+name: hexapod
+description: assembled from legs rail-fore/rail-middle/rail-hind and coupling coupling-ipsilateral (ipsilateral)
+meta:
+  assembled:
+    fore: rail-fore
+    middle: rail-middle
+    hind: rail-hind
+    coupling: coupling-ipsilateral
+    mode: ipsilateral
+  team:
+    fore: 90
+    middle: 118
+    hind: 92
+    coupling: 93
+  generation: 24
+  individual: 14
+  parent: null
+  fitness: 0.8372723619641489
+  terms:
+    body_height: 0.044312800133277305
+    energy: 27.11656924402468
+    failed: 0.0
+    fallen: 0.0
+    forward_distance: 0.7038455214491978
+    jerk: 0.982384769039012
+    mean_speed: 0.04692303476327985
+    oscillation: 0.2643400705963836
+    smooth_oscillation: 0.024422005755963858
+    stuck: 0.0
+neurons:
+- {id: 1, role: input, label: R1.TC-angle}
+- {id: 2, role: input, label: R1.CTr-angle}
+- {id: 3, role: input, label: R1.FTi-angle}
+- {id: 4, role: input, label: R1.foot}
+- {id: 5, role: input, label: R2.TC-angle}
+- {id: 6, role: input, label: R2.CTr-angle}
+- {id: 7, role: input, label: R2.FTi-angle}
+- {id: 8, role: input, label: R2.foot}
+- {id: 9, role: input, label: R3.TC-angle}
+- {id: 10, role: input, label: R3.CTr-angle}
+- {id: 11, role: input, label: R3.FTi-angle}
+- {id: 12, role: input, label: R3.foot}
+- {id: 13, role: input, label: L1.TC-angle}
+- {id: 14, role: input, label: L1.CTr-angle}
+- {id: 15, role: input, label: L1.FTi-angle}
+- {id: 16, role: input, label: L1.foot}
+- {id: 17, role: input, label: L2.TC-angle}
+- {id: 18, role: input, label: L2.CTr-angle}
+- {id: 19, role: input, label: L2.FTi-angle}
+- {id: 20, role: input, label: L2.foot}
+- {id: 21, role: input, label: L3.TC-angle}
+- {id: 22, role: input, label: L3.CTr-angle}
+- {id: 23, role: input, label: L3.FTi-angle}
+- {id: 24, role: input, label: L3.foot}
+- {id: 25, role: output, label: R1.TC-motor, bias: -0.5527797496618354}
+- {id: 26, role: output, label: R1.CTr-motor, bias: -0.40558383679752047}
+- {id: 27, role: output, label: R1.FTi-motor, bias: 0.4469104051340178}
+- {id: 28, role: output, label: R2.TC-motor, bias: 0.8741909351827747}
+- {id: 29, role: output, label: R2.CTr-motor, bias: -0.9801047522834045}
+- {id: 30, role: output, label: R2.FTi-motor, bias: 1.010129798024796}
+- {id: 31, role: output, label: R3.TC-motor, bias: -0.4459422004357953}
+- {id: 32, role: output, label: R3.CTr-motor}
+- {id: 33, role: output, label: R3.FTi-motor, bias: 0.2575672049084362}
+- {id: 34, role: output, label: L1.TC-motor, bias: -0.5527797496618354}
+- {id: 35, role: output, label: L1.CTr-motor, bias: -0.40558383679752047}
+- {id: 36, role: output, label: L1.FTi-motor, bias: 0.4469104051340178}
+- {id: 37, role: output, label: L2.TC-motor, bias: 0.8741909351827747}
+- {id: 38, role: output, label: L2.CTr-motor, bias: -0.9801047522834045}
+- {id: 39, role: output, label: L2.FTi-motor, bias: 1.010129798024796}
+- {id: 40, role: output, label: L3.TC-motor, bias: -0.4459422004357953}
+- {id: 41, role: output, label: L3.CTr-motor}
+- {id: 42, role: output, label: L3.FTi-motor, bias: 0.2575672049084362}
+- {id: 43, role: hidden, label: R1.8, bias: 0.8991841321659387}
+- {id: 44, role: hidden, label: R1.11, bias: 0.36287072142436766}
+- {id: 45, role: hidden, label: R1.12}
+- {id: 46, role: hidden, label: R1.iface-1, protected: true}
+- {id: 47, role: hidden, label: R1.iface-2, protected: true}
+- {id: 48, role: hidden, label: R2.8, bias: 0.8143294872614796}
+- {id: 49, role: hidden, label: R2.9, bias: -1.448428361821366}
+- {id: 50, role: hidden, label: R2.iface-1, protected: true}
+- {id: 51, role: hidden, label: R2.iface-2, protected: true}
+- {id: 52, role: hidden, label: R3.8, bias: -1.419347359023801}
+- {id: 53, role: hidden, label: R3.9, bias: 0.16191742429064312}
+- {id: 54, role: hidden, label: R3.10}
+- {id: 55, role: hidden, label: R3.11, bias: -0.6386830883337042}
+- {id: 56, role: hidden, label: R3.iface-1, protected: true}
+- {id: 57, role: hidden, label: R3.iface-2, protected: true}
+- {id: 58, role: hidden, label: R3.14}
+- {id: 59, role: hidden, label: L1.8, bias: 0.8991841321659387}
+- {id: 60, role: hidden, label: L1.11, bias: 0.36287072142436766}
+- {id: 61, role: hidden, label: L1.12}
+- {id: 62, role: hidden, label: L1.iface-1, protected: true}
+- {id: 63, role: hidden, label: L1.iface-2, protected: true}
+- {id: 64, role: hidden, label: L2.8, bias: 0.8143294872614796}
+- {id: 65, role: hidden, label: L2.9, bias: -1.448428361821366}
+- {id: 66, role: hidden, label: L2.iface-1, protected: true}
+- {id: 67, role: hidden, label: L2.iface-2, protected: true}
+- {id: 68, role: hidden, label: L3.8, bias: -1.419347359023801}
+- {id: 69, role: hidden, label: L3.9, bias: 0.16191742429064312}
+- {id: 70, role: hidden, label: L3.10}
+- {id: 71, role: hidden, label: L3.11, bias: -0.6386830883337042}
+- {id: 72, role: hidden, label: L3.iface-1, protected: true}
+- {id: 73, role: hidden, label: L3.iface-2, protected: true}
+- {id: 74, role: hidden, label: L3.14}
+synapses:
+- {from: 4, to: 25, weight: -1.6907685720156451}
+- {from: 25, to: 25, weight: -0.11612535544818714}
+- {from: 26, to: 25, weight: -0.873289638092924}
+- {from: 43, to: 25, weight: 1.5173729572790355}
+- {from: 44, to: 25, weight: -0.37855876702724844}
+- {from: 45, to: 25, weight: -0.28350944175433856}
+- {from: 1, to: 26, weight: 0.9977032674683595}
+- {from: 2, to: 26, weight: -2.901983002568112}
+- {from: 3, to: 26, weight: 0.6915188269986218}
+- {from: 43, to: 26, weight: -1.9949857763815753}
+- {from: 2, to: 27, weight: -0.34172742412660434}
+- {from: 4, to: 27, weight: 1.5487430116855643}
+- {from: 25, to: 27, weight: 0.017382799926639533}
+- {from: 26, to: 27, weight: 1.414470686703979}
+- {from: 27, to: 27, weight: -0.11734929323373822}
+- {from: 43, to: 27, weight: -0.5540338929866712}
+- {from: 44, to: 27, weight: 0.9054110378129432}
+- {from: 46, to: 27, weight: 0.6976910271061574}
+- {from: 6, to: 28, weight: -4.838507665496702}
+- {from: 7, to: 28, weight: -2.2681879750464184}
+- {from: 8, to: 28, weight: -0.4707702958654506}
+- {from: 28, to: 28, weight: 1.4995286089204027}
+- {from: 30, to: 28, weight: 0.7246822373093758}
+- {from: 48, to: 28, weight: -2.610246543238475}
+- {from: 49, to: 28, weight: -0.14054587729425017}
+- {from: 5, to: 29, weight: 0.7153649334365841}
+- {from: 6, to: 29, weight: 2.503243861750961}
+- {from: 7, to: 29, weight: 0.33544235648933146}
+- {from: 28, to: 29, weight: 1.0836272983971489}
+- {from: 29, to: 29, weight: 1.5862139967939106}
+- {from: 48, to: 29, weight: 2.600023294409755}
+- {from: 49, to: 29, weight: -0.008448641229027484}
+- {from: 51, to: 29, weight: -0.323355502451783}
+- {from: 5, to: 30, weight: 1.9716072331510812}
+- {from: 8, to: 30, weight: 1.675948771865055}
+- {from: 28, to: 30, weight: 1.5661535168038392}
+- {from: 49, to: 30, weight: 0.08346926836565573}
+- {from: 10, to: 31, weight: -1.6855646488222944}
+- {from: 12, to: 31, weight: 1.1093711910776614}
+- {from: 31, to: 31, weight: 0.006889653817388597}
+- {from: 32, to: 31, weight: -2.3422842471520875}
+- {from: 55, to: 31, weight: 1.084140661902747}
+- {from: 58, to: 31, weight: -1.2564035171818362}
+- {from: 9, to: 32, weight: 2.4873075789306807}
+- {from: 10, to: 32, weight: -3.1155850194327166}
+- {from: 12, to: 32, weight: -1.3788374233246725}
+- {from: 32, to: 32, weight: 2.02175271593367}
+- {from: 53, to: 32, weight: -1.8219616231669336}
+- {from: 55, to: 32, weight: -0.9566406555700815}
+- {from: 58, to: 32, weight: 0.44269740184585593}
+- {from: 31, to: 33, weight: 1.9409100349700203}
+- {from: 32, to: 33, weight: 0.5314294467933289}
+- {from: 52, to: 33, weight: -2.2457846147811242}
+- {from: 53, to: 33, weight: 0.1963249431706512}
+- {from: 54, to: 33, weight: -1.2377614763821467}
+- {from: 58, to: 33, weight: -1.2033669541175445}
+- {from: 16, to: 34, weight: -1.6907685720156451}
+- {from: 34, to: 34, weight: -0.11612535544818714}
+- {from: 35, to: 34, weight: -0.873289638092924}
+- {from: 59, to: 34, weight: 1.5173729572790355}
+- {from: 60, to: 34, weight: -0.37855876702724844}
+- {from: 61, to: 34, weight: -0.28350944175433856}
+- {from: 13, to: 35, weight: 0.9977032674683595}
+- {from: 14, to: 35, weight: -2.901983002568112}
+- {from: 15, to: 35, weight: 0.6915188269986218}
+- {from: 59, to: 35, weight: -1.9949857763815753}
+- {from: 14, to: 36, weight: -0.34172742412660434}
+- {from: 16, to: 36, weight: 1.5487430116855643}
+- {from: 34, to: 36, weight: 0.017382799926639533}
+- {from: 35, to: 36, weight: 1.414470686703979}
+- {from: 36, to: 36, weight: -0.11734929323373822}
+- {from: 59, to: 36, weight: -0.5540338929866712}
+- {from: 60, to: 36, weight: 0.9054110378129432}
+- {from: 62, to: 36, weight: 0.6976910271061574}
+- {from: 18, to: 37, weight: -4.838507665496702}
+- {from: 19, to: 37, weight: -2.2681879750464184}
+- {from: 20, to: 37, weight: -0.4707702958654506}
+- {from: 37, to: 37, weight: 1.4995286089204027}
+- {from: 39, to: 37, weight: 0.7246822373093758}
+- {from: 64, to: 37, weight: -2.610246543238475}
+- {from: 65, to: 37, weight: -0.14054587729425017}
+- {from: 17, to: 38, weight: 0.7153649334365841}
+- {from: 18, to: 38, weight: 2.503243861750961}
+- {from: 19, to: 38, weight: 0.33544235648933146}
+- {from: 37, to: 38, weight: 1.0836272983971489}
+- {from: 38, to: 38, weight: 1.5862139967939106}
+- {from: 64, to: 38, weight: 2.600023294409755}
+- {from: 65, to: 38, weight: -0.008448641229027484}
+- {from: 67, to: 38, weight: -0.323355502451783}
+- {from: 17, to: 39, weight: 1.9716072331510812}
+- {from: 20, to: 39, weight: 1.675948771865055}
+- {from: 37, to: 39, weight: 1.5661535168038392}
+- {from: 65, to: 39, weight: 0.08346926836565573}
+- {from: 22, to: 40, weight: -1.6855646488222944}
+- {from: 24, to: 40, weight: 1.1093711910776614}
+- {from: 40, to: 40, weight: 0.006889653817388597}
+- {from: 41, to: 40, weight: -2.3422842471520875}
+- {from: 71, to: 40, weight: 1.084140661902747}
+- {from: 74, to: 40, weight: -1.2564035171818362}
+- {from: 21, to: 41, weight: 2.4873075789306807}
+- {from: 22, to: 41, weight: -3.1155850194327166}
+- {from: 24, to: 41, weight: -1.3788374233246725}
+- {from: 41, to: 41, weight: 2.02175271593367}
+- {from: 69, to: 41, weight: -1.8219616231669336}
+- {from: 71, to: 41, weight: -0.9566406555700815}
+- {from: 74, to: 41, weight: 0.44269740184585593}
+- {from: 40, to: 42, weight: 1.9409100349700203}
+- {from: 41, to: 42, weight: 0.5314294467933289}
+- {from: 68, to: 42, weight: -2.2457846147811242}
+- {from: 69, to: 42, weight: 0.1963249431706512}
+- {from: 70, to: 42, weight: -1.2377614763821467}
+- {from: 74, to: 42, weight: -1.2033669541175445}
+- {from: 1, to: 43, weight: 0.28496875211350764}
+- {from: 2, to: 43, weight: 1.5985357803905966}
+- {from: 3, to: 43, weight: -1.7360482457220083}
+- {from: 4, to: 43, weight: 0.47928052554299777}
+- {from: 25, to: 43, weight: -1.1500420890644238}
+- {from: 26, to: 43, weight: -0.4202449125497255}
+- {from: 27, to: 43, weight: 2.9568640626196823}
+- {from: 45, to: 43, weight: 0.17264792654952743}
+- {from: 1, to: 44, weight: -1.23474431052451}
+- {from: 2, to: 44, weight: 0.28021584011932255}
+- {from: 4, to: 44, weight: -0.22877095222791655}
+- {from: 25, to: 44, weight: 1.0329460092774776}
+- {from: 26, to: 44, weight: -0.034840598226126486}
+- {from: 43, to: 44, weight: -2.0691234343841196}
+- {from: 44, to: 44, weight: 0.25402526345543375}
+- {from: 45, to: 44, weight: 2.3505076078504494}
+- {from: 1, to: 45, weight: -1.3088145425489925}
+- {from: 2, to: 45, weight: -0.2272085449541551}
+- {from: 3, to: 45, weight: -1.786894892234316}
+- {from: 25, to: 45, weight: 0.12263024753059679}
+- {from: 26, to: 45, weight: 0.18675076048361608}
+- {from: 43, to: 45, weight: -1.040520772078071}
+- {from: 47, to: 45, weight: -0.13023373664086968}
+- {from: 7, to: 47, weight: -0.9677541742413305}
+- {from: 8, to: 47, weight: 0.9765422384051863}
+- {from: 7, to: 48, weight: -0.8378355583415575}
+- {from: 8, to: 48, weight: -2.4090918041861618}
+- {from: 28, to: 48, weight: 1.5015370237391106}
+- {from: 29, to: 48, weight: -0.7163922516207009}
+- {from: 30, to: 48, weight: 1.0128996842553974}
+- {from: 48, to: 48, weight: -1.6368109478178576}
+- {from: 49, to: 48, weight: -0.38717187374325635}
+- {from: 50, to: 48, weight: -1.1402136975805603}
+- {from: 5, to: 49, weight: -1.398556359942714}
+- {from: 6, to: 49, weight: 0.02110638471514692}
+- {from: 7, to: 49, weight: 1.9422707441000333}
+- {from: 8, to: 49, weight: -0.3572995121370306}
+- {from: 29, to: 49, weight: -2.7299810320348055}
+- {from: 30, to: 49, weight: -1.4616493912224764}
+- {from: 48, to: 49, weight: -2.517206183357656}
+- {from: 51, to: 49, weight: -0.3973752986342759}
+- {from: 1, to: 50, weight: -0.18465730622452894}
+- {from: 2, to: 50, weight: 0.46298377598680157}
+- {from: 4, to: 50, weight: 0.7821975100723382}
+- {from: 12, to: 50, weight: -1.3299514855871977}
+- {from: 4, to: 51, weight: -0.4312080446725378}
+- {from: 10, to: 51, weight: -1.8194955252834244}
+- {from: 12, to: 51, weight: 0.8448232580787174}
+- {from: 9, to: 52, weight: -0.2723723382979202}
+- {from: 10, to: 52, weight: -0.8099713745951629}
+- {from: 11, to: 52, weight: 3.5801983693963058}
+- {from: 12, to: 52, weight: -2.8771067420850933}
+- {from: 31, to: 52, weight: -2.1404095008289867}
+- {from: 32, to: 52, weight: 2.548254872054005}
+- {from: 33, to: 52, weight: 0.3416130285043668}
+- {from: 53, to: 52, weight: 0.8543242425504676}
+- {from: 54, to: 52, weight: 0.6354412709755364}
+- {from: 9, to: 53, weight: -0.7837051655982195}
+- {from: 10, to: 53, weight: 0.2994168233910754}
+- {from: 32, to: 53, weight: -0.7059552043939936}
+- {from: 54, to: 53, weight: -0.9288962132517865}
+- {from: 55, to: 53, weight: 0.7634631210783487}
+- {from: 56, to: 53, weight: -0.33618360653459417}
+- {from: 57, to: 53, weight: 0.7218604197928653}
+- {from: 9, to: 54, weight: 0.9058788150389512}
+- {from: 10, to: 54, weight: 0.341783890826143}
+- {from: 12, to: 54, weight: 0.8815192844228766}
+- {from: 31, to: 54, weight: 1.9244508224171397}
+- {from: 32, to: 54, weight: 0.5792639727285596}
+- {from: 33, to: 54, weight: -3.299105719708447}
+- {from: 52, to: 54, weight: -1.7452102242312737}
+- {from: 53, to: 54, weight: -1.462252042167566}
+- {from: 54, to: 54, weight: -0.9422825052472805}
+- {from: 56, to: 54, weight: 0.8238960228077571}
+- {from: 58, to: 54, weight: 0.05008344110894198}
+- {from: 10, to: 55, weight: 0.6654047532563483}
+- {from: 11, to: 55, weight: -2.5452901991423658}
+- {from: 32, to: 55, weight: -3.3556419779158393}
+- {from: 33, to: 55, weight: -2.5291299739950133}
+- {from: 54, to: 55, weight: -0.5444116202929321}
+- {from: 55, to: 55, weight: 2.056746229668086}
+- {from: 58, to: 55, weight: -0.10359895307924821}
+- {from: 8, to: 56, weight: 0.11847936518764898}
+- {from: 9, to: 58, weight: 0.5093019868522014}
+- {from: 11, to: 58, weight: -0.3742640289503367}
+- {from: 12, to: 58, weight: 0.15166172683647608}
+- {from: 31, to: 58, weight: 0.4954701487891475}
+- {from: 32, to: 58, weight: 1.1518386835751993}
+- {from: 33, to: 58, weight: 1.383625458299324}
+- {from: 52, to: 58, weight: -0.6200774125877171}
+- {from: 53, to: 58, weight: -0.7210106848003935}
+- {from: 54, to: 58, weight: 1.4131190955778028}
+- {from: 56, to: 58, weight: 0.31944478361148276}
+- {from: 57, to: 58, weight: -0.13835477680515218}
+- {from: 58, to: 58, weight: -1.8232021587726495}
+- {from: 13, to: 59, weight: 0.28496875211350764}
+- {from: 14, to: 59, weight: 1.5985357803905966}
+- {from: 15, to: 59, weight: -1.7360482457220083}
+- {from: 16, to: 59, weight: 0.47928052554299777}
+- {from: 34, to: 59, weight: -1.1500420890644238}
+- {from: 35, to: 59, weight: -0.4202449125497255}
+- {from: 36, to: 59, weight: 2.9568640626196823}
+- {from: 61, to: 59, weight: 0.17264792654952743}
+- {from: 13, to: 60, weight: -1.23474431052451}
+- {from: 14, to: 60, weight: 0.28021584011932255}
+- {from: 16, to: 60, weight: -0.22877095222791655}
+- {from: 34, to: 60, weight: 1.0329460092774776}
+- {from: 35, to: 60, weight: -0.034840598226126486}
+- {from: 59, to: 60, weight: -2.0691234343841196}
+- {from: 60, to: 60, weight: 0.25402526345543375}
+- {from: 61, to: 60, weight: 2.3505076078504494}
+- {from: 13, to: 61, weight: -1.3088145425489925}
+- {from: 14, to: 61, weight: -0.2272085449541551}
+- {from: 15, to: 61, weight: -1.786894892234316}
+- {from: 34, to: 61, weight: 0.12263024753059679}
+- {from: 35, to: 61, weight: 0.18675076048361608}
+- {from: 59, to: 61, weight: -1.040520772078071}
+- {from: 63, to: 61, weight: -0.13023373664086968}
+- {from: 20, to: 62, weight: -0.7577480755218016}
+- {from: 20, to: 63, weight: 1.3878945543306649}
+- {from: 19, to: 64, weight: -0.8378355583415575}
+- {from: 20, to: 64, weight: -2.4090918041861618}
+- {from: 37, to: 64, weight: 1.5015370237391106}
+- {from: 38, to: 64, weight: -0.7163922516207009}
+- {from: 39, to: 64, weight: 1.0128996842553974}
+- {from: 64, to: 64, weight: -1.6368109478178576}
+- {from: 65, to: 64, weight: -0.38717187374325635}
+- {from: 66, to: 64, weight: -1.1402136975805603}
+- {from: 17, to: 65, weight: -1.398556359942714}
+- {from: 18, to: 65, weight: 0.02110638471514692}
+- {from: 19, to: 65, weight: 1.9422707441000333}
+- {from: 20, to: 65, weight: -0.3572995121370306}
+- {from: 38, to: 65, weight: -2.7299810320348055}
+- {from: 39, to: 65, weight: -1.4616493912224764}
+- {from: 64, to: 65, weight: -2.517206183357656}
+- {from: 67, to: 65, weight: -0.3973752986342759}
+- {from: 13, to: 66, weight: -2.6518436954578952}
+- {from: 16, to: 66, weight: 0.20180481572623443}
+- {from: 21, to: 66, weight: 1.2346916527371694}
+- {from: 22, to: 66, weight: -2.0308201598301934}
+- {from: 13, to: 67, weight: 1.9171563193058185}
+- {from: 21, to: 67, weight: 1.3829675034701774}
+- {from: 22, to: 67, weight: -0.5248270292859236}
+- {from: 24, to: 67, weight: 0.7057031992040291}
+- {from: 21, to: 68, weight: -0.2723723382979202}
+- {from: 22, to: 68, weight: -0.8099713745951629}
+- {from: 23, to: 68, weight: 3.5801983693963058}
+- {from: 24, to: 68, weight: -2.8771067420850933}
+- {from: 40, to: 68, weight: -2.1404095008289867}
+- {from: 41, to: 68, weight: 2.548254872054005}
+- {from: 42, to: 68, weight: 0.3416130285043668}
+- {from: 69, to: 68, weight: 0.8543242425504676}
+- {from: 70, to: 68, weight: 0.6354412709755364}
+- {from: 21, to: 69, weight: -0.7837051655982195}
+- {from: 22, to: 69, weight: 0.2994168233910754}
+- {from: 41, to: 69, weight: -0.7059552043939936}
+- {from: 70, to: 69, weight: -0.9288962132517865}
+- {from: 71, to: 69, weight: 0.7634631210783487}
+- {from: 72, to: 69, weight: -0.33618360653459417}
+- {from: 73, to: 69, weight: 0.7218604197928653}
+- {from: 21, to: 70, weight: 0.9058788150389512}
+- {from: 22, to: 70, weight: 0.341783890826143}
+- {from: 24, to: 70, weight: 0.8815192844228766}
+- {from: 40, to: 70, weight: 1.9244508224171397}
+- {from: 41, to: 70, weight: 0.5792639727285596}
+- {from: 42, to: 70, weight: -3.299105719708447}
+- {from: 68, to: 70, weight: -1.7452102242312737}
+- {from: 69, to: 70, weight: -1.462252042167566}
+- {from: 70, to: 70, weight: -0.9422825052472805}
+- {from: 72, to: 70, weight: 0.8238960228077571}
+- {from: 74, to: 70, weight: 0.05008344110894198}
+- {from: 22, to: 71, weight: 0.6654047532563483}
+- {from: 23, to: 71, weight: -2.5452901991423658}
+- {from: 41, to: 71, weight: -3.3556419779158393}
+- {from: 42, to: 71, weight: -2.5291299739950133}
+- {from: 70, to: 71, weight: -0.5444116202929321}
+- {from: 71, to: 71, weight: 2.056746229668086}
+- {from: 74, to: 71, weight: -0.10359895307924821}
+- {from: 19, to: 72, weight: -0.5412912601128979}
+- {from: 20, to: 72, weight: 0.7474135096905364}
+- {from: 18, to: 73, weight: 2.117285218057318}
+- {from: 21, to: 74, weight: 0.5093019868522014}
+- {from: 23, to: 74, weight: -0.3742640289503367}
+- {from: 24, to: 74, weight: 0.15166172683647608}
+- {from: 40, to: 74, weight: 0.4954701487891475}
+- {from: 41, to: 74, weight: 1.1518386835751993}
+- {from: 42, to: 74, weight: 1.383625458299324}
+- {from: 68, to: 74, weight: -0.6200774125877171}
+- {from: 69, to: 74, weight: -0.7210106848003935}
+- {from: 70, to: 74, weight: 1.4131190955778028}
+- {from: 72, to: 74, weight: 0.31944478361148276}
+- {from: 73, to: 74, weight: -0.13835477680515218}
+- {from: 74, to: 74, weight: -1.8232021587726495}
