@@ -8,6 +8,8 @@ from pathlib import Path
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from nets.files import write_atomic
+
 POSITIVE = "#c0392b"
 """Colour of excitatory synapses (and of positive values in general)."""
 NEGATIVE = "#2166ac"
@@ -22,11 +24,13 @@ def new_figure(width: float, height: float, *, dpi: int = 100) -> Figure:
 
 
 def save_figure(figure: Figure, path: str | Path) -> Path:
-    """Write ``figure`` to ``path`` at its own size and dpi (format from the suffix)."""
+    """Write ``figure`` to ``path`` at its own size and dpi (format from the suffix),
+    atomically, so a viewer refreshing a run's plot never reads half a file."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(path, dpi=figure.dpi)
-    return path
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format=path.suffix.lstrip(".") or "png", dpi=figure.dpi)
+    return write_atomic(path, buffer.getvalue())
 
 
 def png_bytes(figure: Figure) -> bytes:

@@ -310,9 +310,9 @@ class Evolution:
         state.config = new
 
     def plot(self) -> None:
-        from evo.plot import plot_fitness
+        from analysis.drawing import plot_fitness
 
-        plot_fitness(self.state.log_rows, self.store / "fitness.png")
+        plot_fitness([self.store.path], path=self.store / "fitness.png")
         self._last_plot = time.monotonic()
 
     def finish(self) -> None:
