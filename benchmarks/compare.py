@@ -223,8 +223,25 @@ def quart(q: tuple[float, float, float], digits: int = 3) -> str:
     return f"{fmt(median, digits)} [{fmt(q1, digits)}, {fmt(q3, digits)}]"
 
 
+def code_version() -> str:
+    """The git commit the code ran from (with '+changes' if the work tree differs)."""
+    import subprocess
+
+    def git(*args: str) -> str:
+        done = subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True)
+        return done.stdout.strip() if done.returncode == 0 else ""
+
+    commit = git("rev-parse", "--short", "HEAD") or "unknown"
+    dirty = git("status", "--porcelain", "--", "evo", "nets", "sim", "scenarios", "benchmarks")
+    return commit + (" + uncommitted changes" if dirty else "")
+
+
 def markdown(
-    results: list[RunResult], budgets: dict[str, int], commands: list[str], plot: str
+    results: list[RunResult],
+    budgets: dict[str, int],
+    commands: list[str],
+    plot: str,
+    version: str = "",
 ) -> str:
     lines = [
         "# ENS3 vs NEAT vs CMA-ES",
@@ -233,6 +250,7 @@ def markdown(
         "",
         *[f"    {command}" for command in commands],
         "",
+        *([f"Last written from commit {version}.", ""] if version else []),
         "All methods are scored by the same ens3 evaluator (`evo.evaluate.run_job`): same "
         "scenarios, steps, noise, trial seeds (`trial_seed(run seed, generation, individual, "
         "scenario, trial)`) and fitness weights; **one evaluation = one trial**, and every "
@@ -331,7 +349,8 @@ def write_report(
         old = table.read_text(encoding="utf-8")
         if NOTES_MARKER in old:
             notes = old.split(NOTES_MARKER, 1)[1]
-    text = markdown(results, budgets, commands, plot.name) + "\n" + NOTES_MARKER + (notes or "\n")
+    text = markdown(results, budgets, commands, plot.name, code_version())
+    text += "\n" + NOTES_MARKER + (notes or "\n")
     table.write_text(text, encoding="utf-8")
 
 
@@ -393,9 +412,10 @@ def main(argv: list[str] | None = None) -> int:
     previous = load_results(data_path) if args.resume else []
     commands = [command]
     if previous and data_path.exists():
-        earlier = json.loads(data_path.read_text(encoding="utf-8")).get("command")
-        if earlier and earlier != command:
-            commands.insert(0, earlier)
+        earlier = json.loads(data_path.read_text(encoding="utf-8")).get("command") or ""
+        commands = [c for c in earlier.split(" && ") if c] or commands
+        if command not in commands:
+            commands.append(command)
     results: list[RunResult] = list(previous)
 
     from benchmarks.peers.common import run_method
