@@ -195,11 +195,13 @@ def verdict(rows: list[dict[str, Any]], variant: str = "ens3") -> str:
         return f"{variant}: goal not assessed (it and at least one peer are needed)."
     mine = by[variant]
     best_peer = max(peers, key=lambda m: _or_low(peers[m]["best"][0]))
+    retest_peer = max(peers, key=lambda m: _or_low(peers[m]["retest"][0]))
     fit_ok = mine["best"][0] >= peers[best_peer]["best"][0]
     parts = [
         f"fitness {fmt(mine['best'][0])} vs best peer ({best_peer}) "
         f"{fmt(peers[best_peer]['best'][0])} -> {'met' if fit_ok else 'NOT met'} "
-        f"(re-test {fmt(mine['retest'][0])} vs {fmt(peers[best_peer]['retest'][0])})"
+        f"(re-test {fmt(mine['retest'][0])} vs the best peer's, {retest_peer}, "
+        f"{fmt(peers[retest_peer]['retest'][0])})"
     ]
     size_ok = True
     if "neat" in by:
