@@ -6,7 +6,7 @@ For N = 10, 20, 40 neurons (4 inputs, 3 outputs, the rest hidden) at full and at
 connectivity, the same random net runs in both runtimes, side by side in one process.
 Also prints the cost of delay support: the same net with half its synapses delayed by
 1-4 steps against the delay-free net. Ratios are what to read; absolute times drift.
-Needs neat-python for the comparison column (pip install -e '.[bench]').
+Needs neat-python for the comparison column (pip install -e '.[compare]').
 """
 
 from __future__ import annotations
@@ -77,7 +77,7 @@ def main() -> None:
         have_neat = True
     except ImportError:
         have_neat = False
-        print("neat-python not installed: pip install -e '.[bench]' for the comparison column")
+        print("neat-python not installed: pip install -e '.[compare]' for the comparison column")
 
     print(
         f"{'N':>3} {'conn':>5} {'syn':>5} {'ens3 us':>8} {'neat us':>8} {'ratio':>6} "
