@@ -8,12 +8,14 @@ A notebook does what ``ens3 evolve`` does with::
 
 from __future__ import annotations
 
+import re
 import shutil
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from evo.coevolution import Coevolution, CoevolutionState, start_coevolution
+from evo.config import RunConfig
 from evo.control import control_text
 from evo.evaluate import Evaluator
 from evo.run import Evolution, start_run
@@ -56,6 +58,18 @@ def engine_for(state: RunState) -> type[Evolution]:
     return Coevolution if isinstance(state, CoevolutionState) else Evolution
 
 
+def with_generations(control: Path, config: RunConfig) -> str:
+    """control.yaml's text with its ``generations`` line set to the config's limit."""
+    try:
+        text = control.read_text(encoding="utf-8")
+    except OSError:
+        return control_text(config)
+    line = f"generations: {config.generations}"
+    if re.search(r"^generations:.*$", text, re.M):
+        return re.sub(r"^generations:.*$", line, text, count=1, flags=re.M)
+    return text.rstrip("\n") + "\n" + line + "\n"
+
+
 def resume(
     run_dir: str | Path,
     *,
@@ -72,10 +86,10 @@ def resume(
             raise InputError(f"expected an integer >= 1, got {generations}", key="--generations")
         state.base_config = replace(state.base_config, generations=generations)
         state.config = replace(state.config, generations=generations)
-        # control.yaml must agree, or its next edit would bring the old limit back
-        text = control_text(state.config)
-        write_atomic(store.control, text)
-        state.control_text = text
+        # control.yaml must agree, or its next edit would bring the old limit back; only
+        # its generations line changes, so edits made while the run was stopped survive
+        # and are applied (and logged) at the next generation like any other edit
+        write_atomic(store.control, with_generations(store.control, state.config))
     state.finished = False  # the loop re-checks the limit (control.yaml may have raised it)
     with Evaluator(jobs, backend, scheduler) as evaluator:
         evolution = engine_for(state)(store, state, evaluator, progress=progress)

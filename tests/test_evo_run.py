@@ -362,6 +362,19 @@ def test_resume_with_new_limit_updates_control_yaml(tmp_path):
     assert "generations: 3" in (out / "control.yaml").read_text()
 
 
+def test_control_edits_made_while_stopped_survive_a_resume_with_a_new_limit(tmp_path):
+    out = tmp_path / "run"
+    evolve(config(tmp_path, generations=2), out)
+    control = out / "control.yaml"
+    text = control.read_text()
+    assert "synapse: 0.0" in text
+    control.write_text(text.replace("synapse: 0.0", "synapse: 0.01"))
+    state = resume(out, generations=3)
+    assert "synapse: 0.01" in control.read_text() and "generations: 3" in control.read_text()
+    assert state.config.cost.synapse == 0.01
+    assert "cost.synapse: 0.0 -> 0.01" in (out / "events.log").read_text()
+
+
 def test_overwrite_replaces_an_earlier_run_but_never_other_directories(tmp_path):
     from nets.errors import InputError
 
