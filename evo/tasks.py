@@ -5,11 +5,10 @@ Two kinds exist:
 
 * :class:`SimTask` - a pybullet world of :mod:`sim` (``rail:fore|middle|hind``,
   ``hexapod``), driven by :func:`sim.executor.run_trial`;
-* :class:`KinematicLegTask` - ``world: none``: no physics at all, a kinematic stand-in
-  for one rail leg (see its docstring). It runs a trial in about a millisecond, so it
-  serves fast tests and quick looks at what evolution does with a net's dynamics;
-* :class:`KinematicHexapodTask` - ``world: none:hexapod``: six such legs carrying one
-  body, for a hexapod net (fast tests of co-evolution).
+* :class:`KinematicTask` - ``world: none`` (one rail leg) and ``none:hexapod`` (six legs
+  carrying one body): no physics at all, a kinematic stand-in (see its docstring). A
+  trial takes about a millisecond, so it serves fast tests (co-evolution's too) and quick
+  looks at what evolution does with a net's dynamics.
 
 Workers build a task once (per process and thread) with :func:`task_for` and reuse it.
 """
@@ -65,15 +64,20 @@ KINEMATIC_GROUND = {"flat": 0.0, "high-ground": 0.3, "low-ground": -0.3}
 """Scenarios of ``world: none``: the CTr angle below which the foot touches the ground."""
 
 
-class KinematicLegTask:
-    """``world: none``: a rail leg reduced to kinematics, for tests and net dynamics.
+class KinematicTask:
+    """``world: none`` (one leg) and ``none:hexapod`` (six legs under one body): no physics,
+    a kinematic stand-in for tests and for looking at what evolution does with dynamics.
 
-    The net has the rail interface (inputs TC, CTr, FTi angle and foot contact; outputs
-    the three motors). Each step the joint angles follow the motor commands through a
-    first-order lag (``angle += 0.5 * (motor - angle)``); the foot touches the ground
-    while the CTr angle is below the scenario's ground level; while it touches, a
-    backward TC movement (positive angle change) moves the body forward by
-    ``STRIDE * change`` and a forward one drags it back. Terms:
+    Each leg has the rail interface (inputs TC, CTr, FTi angle and foot contact; outputs
+    the three motors; legs one after another, R1..L3, for the hexapod). Each step the joint
+    angles follow the motor commands through a first-order lag (``angle += 0.5 * (motor -
+    angle)``); a foot touches the ground while its CTr angle is below the scenario's ground
+    level; while it touches, a backward TC movement (positive angle change) pushes the body
+    forward by ``STRIDE * change`` and a forward one drags it back. The body advances by
+    the mean push of the legs on the ground, but only while at least ``support`` feet are
+    down (with fewer it sags and slides back to where it stood): for the hexapod, legs
+    stepping all at once go nowhere, and coordination between legs - what coupling is for
+    - pays off. Terms:
 
     * ``forward_distance``: body displacement after warm-up (thesis units, ~m);
     * ``oscillation``: mean absolute change of the motor commands per step;
@@ -87,71 +91,9 @@ class KinematicLegTask:
     STRIDE = 0.1
     LAG = 0.5
 
-    def run_trial(
-        self,
-        net: Net,
-        scenario: str,
-        *,
-        steps: int,
-        warmup: int,
-        noise: float,
-        seed: int,
-        record: bool = False,
-    ) -> TrialOutcome:
-        rng = np.random.default_rng(seed)
-        ground = KINEMATIC_GROUND[scenario]
-        controller = compile_net(net)
-        controller.reset()
-        angles = rng.uniform(-0.1, 0.1, 3)
-        distance = 0.0
-        motors_seen = np.zeros((steps, 3))
-        traces: dict[str, list[float]] = {name: [] for name in (*LEG_SENSORS, *LEG_MOTORS, "x")}
-        for step in range(warmup + steps):
-            contact = 0.5 if angles[1] < ground else 0.0
-            sensors = np.append(np.clip(angles + rng.normal(0.0, noise, 3), -1, 1), contact)
-            motors = np.clip(
-                np.asarray(controller.step(sensors)) + rng.normal(0.0, noise, 3), -1, 1
-            )
-            change = self.LAG * (motors - angles)
-            angles = np.clip(angles + change, -1, 1)
-            if step >= warmup:
-                if contact:
-                    distance += self.STRIDE * change[0]
-                motors_seen[step - warmup] = motors
-                if record:
-                    for name, value in zip(
-                        (*LEG_SENSORS, *LEG_MOTORS, "x"), (*sensors, *motors, distance), strict=True
-                    ):
-                        traces[name].append(float(value))
-        oscillation = float(np.abs(np.diff(motors_seen, axis=0)).mean()) if steps > 1 else 0.0
-        amplitude = float(motors_seen.std(axis=0).mean())
-        return TrialOutcome(
-            terms={
-                "forward_distance": distance,
-                "oscillation": oscillation,
-                "amplitude": amplitude,
-            },
-            traces=traces if record else None,
-        )
-
-
-class KinematicHexapodTask:
-    """``world: none:hexapod``: six kinematic legs (see :class:`KinematicLegTask`) under one body.
-
-    The net has the hexapod interface (24 sensors, 18 motors, leg after leg R1..L3). Each
-    leg moves as the kinematic rail leg does; the body advances by the mean push of the
-    legs on the ground, but only while at least :attr:`SUPPORT` feet are down (with fewer
-    the body sags and slides back to where it stood). So legs stepping all at once go
-    nowhere, and coordination between legs - what coupling is for - pays off. Same terms
-    as the leg task.
-    """
-
-    terms = KinematicLegTask.terms
-    default_weights: Mapping[str, float] = {"forward_distance": 1.0}
-    STRIDE = KinematicLegTask.STRIDE
-    LAG = KinematicLegTask.LAG
-    SUPPORT = 3
-    LEGS = 6
+    def __init__(self, legs: int = 1, support: int = 1) -> None:
+        self.legs = legs
+        self.support = support
 
     def run_trial(
         self,
@@ -168,27 +110,29 @@ class KinematicHexapodTask:
         ground = KINEMATIC_GROUND[scenario]
         controller = compile_net(net)
         controller.reset()
-        angles = rng.uniform(-0.1, 0.1, (self.LEGS, 3))
+        legs = self.legs
+        angles = rng.uniform(-0.1, 0.1, (legs, 3))
         distance = 0.0
-        motors_seen = np.zeros((steps, self.LEGS * 3))
-        traces: dict[str, list[float]] = {"x": [], "stance_legs": []}
+        motors_seen = np.zeros((steps, legs * 3))
+        names = [*LEG_SENSORS, *LEG_MOTORS] if legs == 1 else []
+        traces: dict[str, list[float]] = {name: [] for name in (*names, "x", "stance_legs")}
         for step in range(warmup + steps):
             contact = np.where(angles[:, 1] < ground, 0.5, 0.0)
             sensed = np.clip(angles + rng.normal(0.0, noise, angles.shape), -1, 1)
             sensors = np.column_stack([sensed, contact]).ravel()
             motors = np.clip(
-                np.asarray(controller.step(sensors)) + rng.normal(0.0, noise, self.LEGS * 3),
-                -1,
-                1,
+                np.asarray(controller.step(sensors)) + rng.normal(0.0, noise, legs * 3), -1, 1
             )
-            change = self.LAG * (motors.reshape(self.LEGS, 3) - angles)
+            change = self.LAG * (motors.reshape(legs, 3) - angles)
             angles = np.clip(angles + change, -1, 1)
             if step >= warmup:
                 stance = contact > 0
-                if stance.sum() >= self.SUPPORT:
-                    distance += self.STRIDE * float(change[stance, 0].sum()) / self.LEGS
+                if stance.sum() >= self.support:
+                    distance += self.STRIDE * float(change[stance, 0].sum()) / legs
                 motors_seen[step - warmup] = motors
                 if record:
+                    for name, value in zip(names, (*sensors, *motors), strict=False):
+                        traces[name].append(float(value))
                     traces["x"].append(distance)
                     traces["stance_legs"].append(float(stance.sum()))
         oscillation = float(np.abs(np.diff(motors_seen, axis=0)).mean()) if steps > 1 else 0.0
@@ -296,7 +240,7 @@ def check_world(world: str) -> None:
 def task_terms(world: str) -> tuple[tuple[str, ...], Mapping[str, float]]:
     """(term names, default weights) of a world's task, without building the world."""
     if world in KINEMATIC_WORLDS:
-        return KinematicLegTask.terms, KinematicLegTask.default_weights
+        return KinematicTask.terms, KinematicTask.default_weights
     return sim_terms(), {"forward_distance": 1.0}
 
 
@@ -333,9 +277,9 @@ def task_for(world: str) -> Task:
         cache = _local.tasks = {}
     if world not in cache:
         if world == NO_PHYSICS:
-            cache[world] = KinematicLegTask()
+            cache[world] = KinematicTask(legs=1, support=1)
         elif world == NO_PHYSICS_HEXAPOD:
-            cache[world] = KinematicHexapodTask()
+            cache[world] = KinematicTask(legs=6, support=3)
         else:
             cache[world] = SimTask(world)
     return cache[world]

@@ -222,16 +222,16 @@ def test_out_directory_that_exists_is_refused_before_anything_is_written(tmp_pat
 
 
 def test_a_trial_that_raises_marks_the_individual_failed_and_the_run_goes_on(tmp_path, monkeypatch):
-    from evo.tasks import KinematicLegTask
+    from evo.tasks import KinematicTask
 
-    original = KinematicLegTask.run_trial
+    original = KinematicTask.run_trial
 
     def fragile(self, net, scenario, **kwargs):
         if len(net.synapses) % 3 == 0:
             raise RuntimeError("simulated physics blow-up")
         return original(self, net, scenario, **kwargs)
 
-    monkeypatch.setattr(KinematicLegTask, "run_trial", fragile)
+    monkeypatch.setattr(KinematicTask, "run_trial", fragile)
     state = evolve(config(tmp_path, generations=3), tmp_path / "run")
     events = (tmp_path / "run" / "events.log").read_text()
     assert "failed: flat trial 0: RuntimeError: simulated physics blow-up" in events
