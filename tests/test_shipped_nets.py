@@ -20,6 +20,7 @@ NETS = Path(__file__).parents[1] / "configs" / "nets"
         ("fore", "rail:fore", 150),
         ("middle", "rail:middle", 150),
         ("hind", "rail:hind", 150),
+        ("hind_small", "rail:hind", 150),
         ("hexapod_coevolved", "hexapod", 150),
         ("amos_evolved", "hexapod:amos", 400),
     ],
