@@ -12,10 +12,13 @@ Update order (ENS3 semantics, synchronous): one call ``step(x)`` with the sensor
 
 So a value put on an input at time t (call c) first shows in a neuron k synapses
 downstream at time t + k (the return of call c + k - 1): a chain of k synapses delays a
-signal by k steps, and a synapse with delay d adds d more. Neuron state persists between calls until
-:meth:`CompiledNet.reset`. Weights live in one dense matrix with an n x n block per distinct
-delay; ``step`` gathers the delayed outputs from the ring buffer and does one
-matrix-vector product, with no Python loop over synapses or delays.
+signal by k steps, and a synapse with delay d adds d more. Neuron state persists between
+calls until :meth:`CompiledNet.reset`.
+
+Weights live in one dense matrix with an n x (n + 1) block per delay (the extra column
+carries the biases); ``step`` does one matrix-vector product over the delayed outputs,
+read in place from a doubled ring buffer when most delays up to the longest occur, or
+gathered when few do, with no Python loop over synapses or delays.
 """
 
 from __future__ import annotations
@@ -51,25 +54,34 @@ class CompiledNet:
         self.bias = np.array([neuron.bias for neuron in net.neurons], dtype=float)
         self.bias[self.input_index] = 0.0
 
-        # one n x (n + 1) block per distinct delay, side by side: W @ [o(t-d0); o(t-d1); ...]
         delays = sorted({s.delay for s in net.synapses}) or [0]
         self.delays = np.array(delays, dtype=np.intp)
-        self._delay_slot = {d: k for k, d in enumerate(delays)}
-        self._base_weights = np.zeros((n, len(delays) * width))
+        longest = int(self.delays.max())
+        # at least two rows, so the new outputs never overwrite the ones being read
+        self.history_length = length = max(2, longest + 1)
+        self._delay_free = delays == [0]
+        # Two layouts for delays. Dense (most delays 0..D present): the history is kept
+        # twice over, so the rows of o(t-D) .. o(t) always stand side by side and the
+        # product reads them in place; blocks run from delay D down to 0. Sparse (few
+        # delays spread wide, like the AMOS delay lines): only the rows of the delays
+        # present are gathered; blocks in delay order.
+        self._dense_delays = not self._delay_free and 2 * len(delays) >= longest + 1
+        if self._dense_delays:
+            self._delay_slot = {d: longest - d for d in range(longest + 1)}
+        else:
+            self._delay_slot = {d: k for k, d in enumerate(delays)}
+        blocks = len(set(self._delay_slot.values()))
+        self._base_weights = np.zeros((n, blocks * width))
         for syn in net.synapses:
             column = self._delay_slot[syn.delay] * width + index[syn.source]
             self._base_weights[index[syn.target], column] = syn.weight
-        self._base_weights[:, n] = self.bias
+        self._base_weights[:, self._delay_slot[delays[0]] * width + n] = self.bias
         self.weights = self._base_weights.copy()
         self._n = n
         self._width = width
-
-        # at least two rows, so the new outputs never overwrite the ones being read
-        self.history_length = length = max(2, int(self.delays.max()) + 1)
         rows = (np.arange(length)[:, None] - self.delays[None, :]) % length
         self._delayed_rows = [rows[i] for i in range(length)]  # rows of o(t-d0), o(t-d1), ...
         self._next = [(i + 1) % length for i in range(length)]
-        self._delay_free = delays == [0]
 
         groups: dict[str, list[int]] = {}
         for i, neuron in enumerate(net.neurons):
@@ -88,11 +100,16 @@ class CompiledNet:
 
         self._activation = np.zeros(n)
         self._scratch = np.zeros(n)
-        self.history = np.zeros((length, width))
+        self.history = np.zeros((2 * length if self._dense_delays else length, width))
         self.history[:, n] = 1.0
         # views made once: slicing a row costs as much as the arithmetic done on it
         self._row = [self.history[i] for i in range(length)]
         self._head = [self.history[i, :n] for i in range(length)]
+        if self._dense_delays:
+            flat = self.history.reshape(-1)
+            self._mirror = [self.history[i + length] for i in range(length)]
+            # rows now+1 .. now+L of the doubled buffer hold o(t-D) .. o(t), in order
+            self._window = [flat[(i + 1) * width : (i + length + 1) * width] for i in range(length)]
         self._now = 0
         self.steps_taken = 0
 
@@ -138,6 +155,9 @@ class CompiledNet:
         activation = self._activation
         if self._delay_free:
             np.dot(self.weights, self._row[now], out=activation)
+        elif self._dense_delays:
+            self._mirror[now][:] = self._row[now]
+            np.dot(self.weights, self._window[now], out=activation)
         else:
             delayed = self.history.take(self._delayed_rows[now], axis=0).ravel()
             np.dot(self.weights, delayed, out=activation)

@@ -182,3 +182,46 @@ def test_compiling_leaves_the_net_unchanged():
     controller.silence_synapse(12, 12)
     controller.step(np.zeros(4))
     assert net == copy
+
+
+def reference_run(net: Net, inputs: np.ndarray) -> np.ndarray:
+    """The update rule written out per synapse: the specification the runtime must meet."""
+    ids = [n.id for n in net.neurons]
+    history = [dict.fromkeys(ids, 0.0)]  # history[-1] is o(t)
+    outputs = []
+    for x in inputs:
+        now = dict(history[-1])
+        for neuron, value in zip(net.inputs, x, strict=True):
+            now[neuron.id] = value
+        history[-1] = now
+        new = dict(now)
+        for neuron in net.neurons:
+            if neuron.role == "input":
+                continue
+            a = neuron.bias
+            for s in net.synapses:
+                if s.target == neuron.id and len(history) > s.delay:
+                    a += s.weight * history[-1 - s.delay][s.source]
+            new[neuron.id] = float(np.tanh(a))
+        history.append(new)
+        outputs.append([new[n.id] for n in net.outputs])
+    return np.array(outputs)
+
+
+@pytest.mark.parametrize("delays", [(0,), (0, 1, 2, 3), (1, 2, 4), (0, 9), (3, 17, 30)])
+def test_runtime_matches_the_per_synapse_update_rule_for_any_delays(delays):
+    # dense delay sets run in place from the doubled buffer, sparse ones are gathered
+    rng = np.random.default_rng(len(delays) + max(delays))
+    neurons = [Neuron(1, "input"), Neuron(2, "input")]
+    neurons += [Neuron(i, "hidden", bias=rng.normal(0, 0.3)) for i in range(3, 8)]
+    neurons += [Neuron(8, "output", bias=rng.normal(0, 0.3))]
+    synapses = {}
+    for _ in range(30):
+        source, target = int(rng.integers(1, 9)), int(rng.integers(3, 9))
+        delay = int(rng.choice(delays))
+        synapses[(source, target, delay)] = Synapse(source, target, rng.normal(0, 1.5), delay)
+    net = Net(neurons=tuple(neurons), synapses=tuple(synapses.values()))
+    inputs = rng.uniform(-1, 1, (60, 2))
+    controller = compile_net(net)
+    ours = np.array([controller.step(x) for x in inputs])
+    np.testing.assert_allclose(ours, reference_run(net, inputs), atol=1e-12)
