@@ -65,12 +65,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_net_argument(save)
     save.add_argument("--out", required=True, help="output YAML file")
     save.set_defaults(func=cmd_save)
-    try:
-        from analysis.cli import register_net_draw
-    except ImportError:
-        pass
-    else:
-        register_net_draw(net_commands)
+    from analysis.cli import register_net_draw  # analysis draws nets; nets owns 'net'
+
+    register_net_draw(net_commands)
 
     register_assemble(subparsers)
 
