@@ -22,3 +22,64 @@ def run_cli(*args: str, cwd=None) -> subprocess.CompletedProcess:
 @pytest.fixture
 def cli():
     return run_cli
+
+
+def log_without_seconds(run_dir) -> list[dict[str, str]]:
+    """A run's log.csv rows without the wall-clock column (the part that must reproduce)."""
+    import csv
+    from pathlib import Path
+
+    with open(Path(run_dir) / "log.csv", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    for row in rows:
+        row.pop("seconds")
+    return rows
+
+
+def start_evolve(config_path, out, *, capture: bool = False) -> subprocess.Popen:
+    """``ens3 evolve CONFIG --out OUT`` in a subprocess on one worker, no progress bar."""
+    stream = subprocess.PIPE if capture else subprocess.DEVNULL
+    command = [
+        sys.executable,
+        "-m",
+        "evo.cli",
+        "evolve",
+        str(config_path),
+        "--out",
+        str(out),
+        "--no-progress",
+        "--jobs",
+        "1",
+    ]
+    return subprocess.Popen(command, stdout=stream, stderr=stream, text=capture)
+
+
+def wait_for_generations(out, count: int, timeout: float = 60.0) -> None:
+    """Return once the run in ``out`` has logged more than ``count`` generations."""
+    import time
+    from pathlib import Path
+
+    log = Path(out) / "log.csv"
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if log.exists() and len(log.read_text().splitlines()) > count + 1:
+            return
+        time.sleep(0.01)
+
+
+def kill_and_resume(config_path, out, *, after: int, generations: int):
+    """Start a run, SIGKILL it after ``after`` logged generations (but before it finishes),
+    then ``ens3 evolve --resume`` it; the completed resume process is returned."""
+    import os
+    import signal
+
+    process = start_evolve(config_path, out)
+    wait_for_generations(out, after)
+    os.kill(process.pid, signal.SIGKILL)
+    process.wait()
+    assert len(log_without_seconds(out)) < generations, "the run was killed before it finished"
+    return subprocess.run(
+        [sys.executable, "-m", "evo.cli", "evolve", "--resume", str(out), "--no-progress"],
+        capture_output=True,
+        text=True,
+    )

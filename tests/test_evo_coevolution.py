@@ -1,15 +1,10 @@
 """Co-evolution of fore, middle, hind and coupling populations, on the physics-free hexapod."""
 
-import csv
-import os
-import signal
-import subprocess
-import sys
-import time
 from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import kill_and_resume, log_without_seconds
 
 from evo.api import evolve, resume, run_status
 from evo.coevolution import CoevolutionState
@@ -46,14 +41,6 @@ def config(tmp_path, generations=4, seed=3, partners="best", extra=""):
     path = tmp_path / f"co-{generations}-{seed}-{partners}.yaml"
     path.write_text(CONFIG.format(seed=seed, generations=generations, partners=partners) + extra)
     return path
-
-
-def log_without_seconds(run_dir):
-    with open(Path(run_dir) / "log.csv", newline="") as handle:
-        rows = list(csv.DictReader(handle))
-    for row in rows:
-        row.pop("seconds")
-    return rows
 
 
 def members(state):
@@ -155,26 +142,7 @@ def test_coevolution_killed_with_sigkill_and_resumed_matches_uninterrupted_run(t
     path = config(tmp_path, generations=generations)
     evolve(path, tmp_path / "full")
     out = tmp_path / "killed"
-    command = [sys.executable, "-m", "evo.cli", "evolve", str(path), "--out", str(out)]
-    process = subprocess.Popen(
-        [*command, "--no-progress", "--jobs", "1"],
-        stderr=subprocess.DEVNULL,
-        stdout=subprocess.DEVNULL,
-    )
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        log = out / "log.csv"
-        if log.exists() and len(log.read_text().splitlines()) > 3:
-            break
-        time.sleep(0.01)
-    os.kill(process.pid, signal.SIGKILL)
-    process.wait()
-    assert len(log_without_seconds(out)) < generations, "the run was killed before it finished"
-    result = subprocess.run(
-        [sys.executable, "-m", "evo.cli", "evolve", "--resume", str(out), "--no-progress"],
-        capture_output=True,
-        text=True,
-    )
+    result = kill_and_resume(path, out, after=2, generations=generations)
     assert result.returncode == 0, result.stderr
     assert log_without_seconds(tmp_path / "full") == log_without_seconds(out)
     assert (tmp_path / "full" / "best.yaml").read_text() == (out / "best.yaml").read_text()

@@ -1,15 +1,10 @@
 """The generation loop on the physics-free world: runs, logs, determinism, resume, control."""
 
-import csv
-import os
 import signal
-import subprocess
-import sys
-import time
-from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import kill_and_resume, log_without_seconds, start_evolve, wait_for_generations
 
 from evo.api import evolve, resume, run_status
 from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, run_job
@@ -34,14 +29,6 @@ def config(tmp_path, generations=6, seed=3, extra=""):
     path = tmp_path / f"cfg-{generations}-{seed}.yaml"
     path.write_text(CONFIG.format(seed=seed, generations=generations) + extra)
     return path
-
-
-def log_without_seconds(run_dir):
-    with open(Path(run_dir) / "log.csv", newline="") as handle:
-        rows = list(csv.DictReader(handle))
-    for row in rows:
-        row.pop("seconds")
-    return rows
 
 
 def test_run_writes_every_artefact(tmp_path):
@@ -145,34 +132,7 @@ def test_run_killed_with_sigkill_and_resumed_matches_uninterrupted_run(tmp_path)
     path = config(tmp_path, generations=generations)
     evolve(path, tmp_path / "full")
     out = tmp_path / "killed"
-    command = [
-        sys.executable,
-        "-m",
-        "evo.cli",
-        "evolve",
-        str(path),
-        "--out",
-        str(out),
-        "--no-progress",
-        "--jobs",
-        "1",
-    ]
-    process = subprocess.Popen(command, stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        log = out / "log.csv"
-        if log.exists() and len(log.read_text().splitlines()) > 4:
-            break
-        time.sleep(0.01)
-    os.kill(process.pid, signal.SIGKILL)
-    process.wait()
-    rows_before = len(log_without_seconds(out))
-    assert rows_before < generations, "the run was killed before it finished"
-    result = subprocess.run(
-        [sys.executable, "-m", "evo.cli", "evolve", "--resume", str(out), "--no-progress"],
-        capture_output=True,
-        text=True,
-    )
+    result = kill_and_resume(path, out, after=3, generations=generations)
     assert result.returncode == 0, result.stderr
     assert log_without_seconds(tmp_path / "full") == log_without_seconds(out)
     assert (tmp_path / "full" / "best.yaml").read_text() == (out / "best.yaml").read_text()
@@ -325,25 +285,8 @@ def test_ctrl_c_stops_cleanly_with_checkpoint_and_exit_0(tmp_path):
     path = tmp_path / "endless.yaml"
     path.write_text(CONFIG.format(seed=1, generations="null"))
     out = tmp_path / "run"
-    command = [
-        sys.executable,
-        "-m",
-        "evo.cli",
-        "evolve",
-        str(path),
-        "--out",
-        str(out),
-        "--no-progress",
-        "--jobs",
-        "1",
-    ]
-    process = subprocess.Popen(command, stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        log = out / "log.csv"
-        if log.exists() and len(log.read_text().splitlines()) > 3:
-            break
-        time.sleep(0.01)
+    process = start_evolve(path, out, capture=True)
+    wait_for_generations(out, 2)
     process.send_signal(signal.SIGINT)
     _, err = process.communicate(timeout=60)
     assert process.returncode == 0, err
