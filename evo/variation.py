@@ -43,7 +43,7 @@ from evo.config import (
     WeightChange,
 )
 from nets import Net, Neuron, Synapse
-from nets.edit import next_id
+from nets.edit import next_id, remove_neurons
 
 SynapseRule = Callable[[Neuron, Neuron], bool]
 """An extra condition ``(source, target) -> bool`` on the synapses evolution may create."""
@@ -166,13 +166,7 @@ def remove_isolated(net: Net) -> Net:
     doomed = {n.id for n in net.hidden if not n.protected and n.id not in linked}
     if not doomed:
         return net
-    return replace(
-        net,
-        neurons=tuple(n for n in net.neurons if n.id not in doomed),
-        synapses=tuple(
-            s for s in net.synapses if s.source not in doomed and s.target not in doomed
-        ),
-    )
+    return remove_neurons(net, doomed)
 
 
 def delete_neurons(net: Net, params: DeleteNeuron, rng: np.random.Generator) -> Net:
@@ -186,13 +180,7 @@ def delete_neurons(net: Net, params: DeleteNeuron, rng: np.random.Generator) -> 
         doomed -= keep
     if not doomed:
         return net
-    return replace(
-        net,
-        neurons=tuple(n for n in net.neurons if n.id not in doomed),
-        synapses=tuple(
-            s for s in net.synapses if s.source not in doomed and s.target not in doomed
-        ),
-    )
+    return remove_neurons(net, doomed)
 
 
 def vary(
