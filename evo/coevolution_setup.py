@@ -2,8 +2,9 @@
 
 :func:`resolve_populations` turns the ``coevolution`` section of a validated config into
 the seed nets of the four populations: leg nets (the rail leg's 4 sensors and 3 motors)
-get their two protected interface neurons (:func:`nets.connector.with_interface`), so
-leg evolution can wire them into the leg while the coupling net drives them; coupling
+get their two protected interface neurons (:func:`nets.connector.with_interface`), newly
+added ones wired to the leg's motor and hidden neurons with weight 0, so leg evolution
+can grow the paths through which the coupling net acts; coupling
 nets must have the connector's 24 sensor inputs and 12 interface outputs and only
 synapses the coupling mode allows. Every problem is one :class:`~nets.errors.InputError`
 naming the file and key.
@@ -61,7 +62,7 @@ def resolve_populations(config: RunConfig, *, file: str | Path) -> dict[str, lis
             )
     populations = {
         name: [
-            with_interface(net)
+            with_interface(net, wire=True)
             for net in resolve_refs(
                 getattr(section, name), world=LEG_WORLD, key=f"coevolution.{name}", file=file
             )

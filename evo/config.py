@@ -198,6 +198,9 @@ class RunConfig:
     world: str = option("rail:hind", live=False)
     """'rail:fore', 'rail:middle', 'rail:hind', 'hexapod', or 'none' / 'none:hexapod' (no
     physics: kinematic stand-ins for one rail leg / the hexapod, see README)."""
+    world_options: dict[str, Any] = option(factory=dict, live=False)
+    """World settings (fields of sim.world.WorldOptions), e.g. {rail_clearance: -0.04}
+    lowers the rail's stop so a leg must carry the body, {ground: soft}."""
     seeds: tuple[SeedRef, ...] = option((SeedRef(net="seed:empty"),), live=False)
     """Start nets: 'seed:NAME', a net file, or {net: ..., params: {...}}; several allowed."""
     scenarios: tuple[str, ...] = option(("flat",), live=False)

@@ -119,6 +119,12 @@ def convert(value: Any, annotation: Any, meta: Any, *, base_dir: Path | None = N
         if not isinstance(items, list) or not all(isinstance(v, str) for v in items) or not items:
             raise InputError(f"expected a non-empty list of names, got {_show(value)}")
         return tuple(items)
+    if annotation == dict[str, Any]:
+        from sim.world_options import check_world_options
+
+        if not isinstance(value, dict):
+            raise InputError(f"expected a mapping option: value, got {_show(value)}")
+        return check_world_options(value)
     if annotation == dict[str, float]:
         if not isinstance(value, dict):
             raise InputError(f"expected a mapping term: weight, got {_show(value)}")

@@ -51,6 +51,8 @@ class TrialJob:
     warmup: int
     noise: float
     seed: int
+    world_options: tuple[tuple[str, Any], ...] = ()
+    """World settings as sorted (name, value) pairs (hashable: the worker's task cache key)."""
 
 
 @dataclass(frozen=True)
@@ -67,7 +69,7 @@ class TrialReport:
 def run_job(job: TrialJob) -> TrialReport:
     """Worker entry point: run one trial on this worker's (cached) world."""
     try:
-        outcome = task_for(job.world).run_trial(
+        outcome = task_for(job.world, job.world_options).run_trial(
             job.net,
             job.scenario,
             steps=job.steps,

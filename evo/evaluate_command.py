@@ -25,6 +25,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--world", required=True, help="rail:fore|middle|hind, hexapod, none or none:hexapod"
     )
     parser.add_argument(
+        "--world-option",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="world setting, e.g. rail_clearance=-0.04 or ground=soft (repeatable)",
+    )
+    parser.add_argument(
         "--scenarios",
         nargs="+",
         default=["all"],
@@ -51,6 +58,7 @@ def evaluate_command(args: argparse.Namespace) -> int:
     from nets import resolve_net
     from nets.errors import InputError
     from nets.resolve import SEED_PREFIX
+    from sim.world_options import parse_world_options
 
     if args.jobs < 1:
         raise InputError(f"--jobs must be >= 1, got {args.jobs}")
@@ -58,6 +66,7 @@ def evaluate_command(args: argparse.Namespace) -> int:
     for ref in args.nets:
         name = ref if ref not in nets else f"{ref}#{len(nets)}"
         nets[name] = resolve_net(ref, args.param if ref.startswith(SEED_PREFIX) else None)
+    world_options = parse_world_options(args.world_option)
     scenarios = resolve_scenarios(args.world, args.scenarios)
     total = len(nets) * len(scenarios) * max(args.repeats, 0)
     with tqdm(
@@ -72,6 +81,7 @@ def evaluate_command(args: argparse.Namespace) -> int:
             warmup=args.warmup,
             noise=args.noise,
             seed=args.seed,
+            world_options=world_options,
             jobs=args.jobs,
             backend=args.backend,
             scheduler=args.scheduler,

@@ -13,11 +13,12 @@ import csv
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from evo.evaluate import Evaluator, TrialJob
-from evo.tasks import check_world, interface_of, scenario_names, task_terms
+from evo.tasks import check_world, interface_of, option_items, scenario_names, task_terms
 from nets import Net
 from nets.errors import InputError
 from nets.yamlio import suggest
@@ -103,6 +104,7 @@ def evaluate_nets(
     noise: float = 0.02,
     seed: int = 0,
     weights: Mapping[str, float] | None = None,
+    world_options: Mapping[str, Any] | None = None,
     jobs: int = 1,
     backend: str = "loky",
     scheduler: str | None = None,
@@ -131,6 +133,7 @@ def evaluate_nets(
             warmup=warmup,
             noise=noise,
             seed=evaluation_seed(seed, s, r),
+            world_options=option_items(world_options or {}),
         )
         for k, name in enumerate(net_names)
         for s, scenario in enumerate(names)

@@ -13,7 +13,7 @@ import json
 import numpy as np
 
 from evo.store import RunState, RunStore, to_csv
-from evo.tasks import task_for
+from evo.tasks import option_items, task_for
 from nets.files import write_atomic
 
 REPLAY_STREAM = 3
@@ -31,7 +31,7 @@ def write_replay(store: RunStore, state: RunState) -> dict:
         return {}
     best = max(alive, key=lambda ind: ind.fitness)
     config = state.config.at(max(state.generation, 0))
-    task = task_for(config.world)
+    task = task_for(config.world, option_items(config.world_options))
     scenarios = {}
     trace = None
     for index, scenario in enumerate(config.scenarios):

@@ -31,7 +31,7 @@ from evo.population import Individual, initial_population, reproduce, selection_
 from evo.selection import select
 from evo.setup import Prepared, check_semantics
 from evo.store import RunState, RunStore
-from evo.tasks import task_terms
+from evo.tasks import option_items, task_terms
 from nets.errors import InputError
 
 PLOT_INTERVAL = 20.0
@@ -67,6 +67,7 @@ def generation_jobs(
             warmup=config.warmup,
             noise=config.noise,
             seed=trial_seed(config.seed, generation, ind.id, s, trial),
+            world_options=option_items(config.world_options),
         )
         for ind in population
         for s, scenario in enumerate(config.scenarios)

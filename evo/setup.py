@@ -62,6 +62,13 @@ def check_semantics(config: RunConfig, *, file: str | Path) -> None:
         check_world(config.world)
     except InputError as err:
         raise InputError(err.message, file=file, key="world") from None
+    if config.world_options and config.world in KINEMATIC_WORLDS:
+        raise InputError(
+            f"world {config.world!r} has no physics, so no world options; remove "
+            "'world_options' or choose a pybullet world",
+            file=file,
+            key="world_options",
+        )
     known = scenario_names(config.world)
     for index, name in enumerate(config.scenarios):
         if name not in known:

@@ -156,12 +156,12 @@ class SimTask:
     failed (the physics blew up) raises :class:`PhysicsFailure`, which fails the individual.
     """
 
-    def __init__(self, world: str) -> None:
+    def __init__(self, world: str, options: Mapping[str, Any] | None = None) -> None:
         from sim import executor
         from sim.world import make_world
 
         self._executor = executor
-        self._world = make_world(world)
+        self._world = make_world(world, **dict(options or {}))
         self._scenarios: dict[str, Any] = {}
         self.terms = sim_terms()
         self.default_weights = {"forward_distance": 1.0}
@@ -270,16 +270,23 @@ def interface_world(world: str) -> str:
 _local = threading.local()
 
 
-def task_for(world: str) -> Task:
-    """The task of a world, built once per worker process and thread, then reused."""
+def task_for(world: str, options: tuple[tuple[str, Any], ...] = ()) -> Task:
+    """The task of a world with its options (:func:`option_items`), built once per worker
+    process and thread, then reused."""
     cache = getattr(_local, "tasks", None)
     if cache is None:
         cache = _local.tasks = {}
-    if world not in cache:
+    key = (world, options)
+    if key not in cache:
         if world == NO_PHYSICS:
-            cache[world] = KinematicTask(legs=1, support=1)
+            cache[key] = KinematicTask(legs=1, support=1)
         elif world == NO_PHYSICS_HEXAPOD:
-            cache[world] = KinematicTask(legs=6, support=3)
+            cache[key] = KinematicTask(legs=6, support=3)
         else:
-            cache[world] = SimTask(world)
-    return cache[world]
+            cache[key] = SimTask(world, dict(options))
+    return cache[key]
+
+
+def option_items(options: Mapping[str, Any]) -> tuple[tuple[str, Any], ...]:
+    """World options as sorted (name, value) pairs: hashable, and equal for equal options."""
+    return tuple(sorted(options.items()))

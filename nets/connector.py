@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from nets.edit import add_neuron
+from nets.edit import add_neuron, add_synapses
 from nets.errors import InputError
 from nets.interface import (
     HEXAPOD_LEG_TYPE,
@@ -51,15 +51,24 @@ IPSILATERAL_NEIGHBOURS = frozenset(
 )
 
 
-def with_interface(leg_net: Net, *, protected: bool = True) -> Net:
-    """The leg net with its two interface hidden neurons (added unconnected if missing).
+def with_interface(leg_net: Net, *, protected: bool = True, wire: bool = False) -> Net:
+    """The leg net with its two interface hidden neurons (added when missing).
 
-    They are protected by default so evolution can wire them but never delete them."""
+    They are protected by default so evolution can wire them but never delete them. With
+    ``wire`` a newly added interface neuron gets a zero-weight synapse to every motor and
+    hidden neuron of the leg: the leg behaves exactly as before (an undriven interface
+    neuron outputs 0 anyway), but weight mutation can now grow the path through which
+    coupling acts, instead of waiting for synapse insertion to find it."""
     net = leg_net
     labels = {n.label for n in net.neurons}
+    added = []
     for label in INTERFACE_LABELS:
         if label not in labels:
-            net, _ = add_neuron(net, label=label, protected=protected)
+            net, neuron_id = add_neuron(net, label=label, protected=protected)
+            added.append(neuron_id)
+    if wire and added:
+        targets = [n.id for n in net.neurons if n.role != "input" and n.id not in added]
+        net = add_synapses(net, (Synapse(a, t, 0.0) for a in added for t in targets))
     return net
 
 

@@ -22,6 +22,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     replay.add_argument("--world", required=True, help=WORLD_HELP)
     replay.add_argument(
+        "--world-option",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="world setting, e.g. rail_clearance=-0.04 or ground=soft (repeatable)",
+    )
+    replay.add_argument(
         "--scenario",
         default="flat",
         help="scenario name or YAML file (default flat; see 'ens3 scenarios')",
@@ -52,6 +59,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
     from sim.executor import run_trial
     from sim.render import GifRecorder
     from sim.world import has_display, make_world, parse_world_name
+    from sim.world_options import parse_world_options
 
     parse_world_name(args.world)
     if args.steps <= args.warmup:
@@ -66,7 +74,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
         )
     net = resolve_net(args.net, args.param)
     scenario = load_scenario(args.scenario)
-    world = make_world(args.world, gui=args.gui)
+    world = make_world(args.world, gui=args.gui, **parse_world_options(args.world_option))
     recorder = GifRecorder() if args.gif else None
     on_step = recorder
     if args.gui:

@@ -79,6 +79,22 @@ def test_interface_neurons_are_added_once_and_protected():
     assert with_interface(net) == net
 
 
+def test_wired_interface_neurons_reach_every_leg_neuron_and_change_nothing_until_driven():
+    leg = seed_net("stick-insect")
+    wired = with_interface(leg, wire=True)
+    ifaces = {wired.neuron(label).id for label in ("iface-1", "iface-2")}
+    targets = {n.id for n in wired.neurons if n.role != "input" and n.id not in ifaces}
+    from_iface = {(s.source, s.target) for s in wired.synapses if s.source in ifaces}
+    assert from_iface == {(a, t) for a in ifaces for t in targets}
+    assert all(s.weight == 0.0 for s in wired.synapses if s.source in ifaces)
+    assert with_interface(wired, wire=True) == wired  # present ones are left alone
+    plain, coupled = compile_net(leg), compile_net(wired)
+    rng = np.random.default_rng(5)
+    for _ in range(40):
+        sensors = rng.uniform(-1, 1, 4)
+        np.testing.assert_array_equal(coupled.step(sensors), plain.step(sensors))
+
+
 def test_assemble_cli_writes_a_loadable_hexapod_net(cli, tmp_path):
     out = tmp_path / "hexapod.yaml"
     result = cli(
