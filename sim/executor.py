@@ -59,6 +59,14 @@ class TrialResult:
     """oscillation / (1 + 10 jerk): high for large, smooth joint movements (thesis 2.1.4)."""
     body_height: float = 0.0
     """Mean body height over the counted steps."""
+    support: float = 0.0
+    """Mean over the counted steps of body height / standing height, capped at 1: how well
+    the legs carry the body (1 = never below the height of a mid-posture stance). Unlike
+    body_height it gives nothing for lifting the body higher than standing."""
+    carried_distance: float = 0.0
+    """Forward distance with each net step's advance weighted by that step's support
+    squared: distance made while the legs carry the body (a body dragged at 40 % of its
+    standing height earns 16 %)."""
     fallen: bool = False
     stuck: bool = False
     failed: bool = False
@@ -80,6 +88,8 @@ class TrialResult:
             "jerk": self.jerk,
             "smooth_oscillation": self.smooth_oscillation,
             "body_height": self.body_height,
+            "support": self.support,
+            "carried_distance": self.carried_distance,
             "fallen": float(self.fallen),
             "stuck": float(self.stuck),
             "failed": float(self.failed),
@@ -212,7 +222,10 @@ def _loop(
     previous = np.zeros(n_joints)
     before = np.zeros(n_joints)
     height_sum = 0.0
-    start_x = body[0]
+    support_sum = 0.0
+    carried = 0.0
+    standing = world.standing_height
+    start_x = last_x = body[0]
     step_net, sense, act, advance = compiled.step, world.sense, world.act, world.step
     t = 0
     for t in range(steps):
@@ -232,7 +245,7 @@ def _loop(
         if on_step is not None:
             on_step(world, t)
         if t < warmup:
-            start_x = body[0]
+            start_x = last_x = body[0]
             before, previous = previous, motors
             continue
         # in-place numpy: at 3-18 joints each call costs more than its arithmetic
@@ -243,7 +256,13 @@ def _loop(
         np.multiply(angles, angles, out=square)
         angle_sq += square
         contact_steps += contacts
-        height_sum += body[2]
+        height = body[2]
+        height_sum += height
+        held = height / standing if height < standing else 1.0
+        support_sum += held
+        x = body[0]
+        carried += (x - last_x) * held * held
+        last_x = x
         np.multiply(previous, 2.0, out=second)
         np.subtract(motors, second, out=second)
         second += before
@@ -255,6 +274,8 @@ def _loop(
     _finish(
         world, result, start_x, counted, angle_sum, angle_sq, contact_steps, jerk_sum, height_sum
     )
+    result.support = support_sum / counted
+    result.carried_distance = carried
 
 
 def _failure(world: World, lowest: float) -> str:

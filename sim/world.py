@@ -239,6 +239,12 @@ class World:
     def _rail(self) -> RailMount | None:
         return None
 
+    @property
+    def standing_height(self) -> float:
+        """Body-centre height of a mid-posture stance on flat ground (the reference of the
+        ``support`` fitness term)."""
+        return self._standing_height()
+
     def _standing_height(self) -> float:
         """Body-centre height at which the feet, in their mid posture, touch flat ground."""
         radius = self.morph.segments["tibia"].radius
