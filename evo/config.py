@@ -150,11 +150,13 @@ class SeedRef:
 
     net: str
     params: dict[str, Any] = field(default_factory=dict)
+    frozen: bool = False
+    """Protect every neuron and synapse of the seed: evolution changes only what it adds
+    (for a co-evolution: a leg's interface paths, with the leg itself as evolved before)."""
 
     def __str__(self) -> str:
-        if not self.params:
-            return self.net
-        return f"{self.net} " + " ".join(f"{k}={v}" for k, v in self.params.items())
+        text = self.net + "".join(f" {k}={v}" for k, v in self.params.items())
+        return text + (" (frozen)" if self.frozen else "")
 
 
 PARTNER_CHOICES = ("best", "random", "mean")
@@ -202,7 +204,8 @@ class RunConfig:
     """World settings (fields of sim.world.WorldOptions), e.g. {rail_clearance: -0.04}
     lowers the rail's stop so a leg must carry the body, {ground: soft}."""
     seeds: tuple[SeedRef, ...] = option((SeedRef(net="seed:empty"),), live=False)
-    """Start nets: 'seed:NAME', a net file, or {net: ..., params: {...}}; several allowed."""
+    """Start nets: 'seed:NAME', a net file, or {net: ..., params: {...}, frozen: true}; several
+    allowed; a frozen seed's own neurons and synapses never change."""
     scenarios: tuple[str, ...] = option(("flat",), live=False)
     """Scenario names every individual is evaluated on."""
     steps: int = option(200, min=1)

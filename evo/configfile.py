@@ -192,6 +192,9 @@ def _schedule(value: Any, kind: type, meta: Any) -> Schedule:
     return Schedule(tuple(points))
 
 
+SEED_KEYS = {"net", "params", "frozen"}
+
+
 def _seeds(value: Any, base_dir: Path | None) -> tuple[SeedRef, ...]:
     items = [value] if isinstance(value, (str, dict)) else value
     if not isinstance(items, list) or not items:
@@ -199,19 +202,22 @@ def _seeds(value: Any, base_dir: Path | None) -> tuple[SeedRef, ...]:
     refs = []
     for index, item in enumerate(items):
         if isinstance(item, str):
-            net, params = item, {}
-        elif isinstance(item, dict) and "net" in item and set(item) <= {"net", "params"}:
+            net, params, frozen = item, {}, False
+        elif isinstance(item, dict) and "net" in item and set(item) <= SEED_KEYS:
             net, params = item["net"], item.get("params") or {}
+            frozen = item.get("frozen", False)
             if not isinstance(net, str) or not isinstance(params, dict):
                 raise InputError(f"item {index}: expected {{net: NAME_OR_FILE, params: {{...}}}}")
+            if not isinstance(frozen, bool):
+                raise InputError(f"item {index}: frozen: expected true or false, got {frozen!r}")
         else:
             raise InputError(
                 f"item {index}: expected 'seed:NAME', a net file or "
-                f"{{net: ..., params: {{...}}}}, got {_show(item)}"
+                f"{{net: ..., params: {{...}}, frozen: false}}, got {_show(item)}"
             )
         if not net.startswith(SEED_PREFIX) and base_dir is not None:
             net = str((base_dir / net).resolve()) if not Path(net).is_absolute() else net
-        refs.append(SeedRef(net=net, params=_plain(params)))
+        refs.append(SeedRef(net=net, params=_plain(params), frozen=frozen))
     return tuple(refs)
 
 

@@ -23,6 +23,7 @@ from evo.tasks import (
     task_terms,
 )
 from nets import Net, resolve_net
+from nets.edit import set_protected
 from nets.errors import InputError
 from nets.resolve import SEED_PREFIX
 from nets.seeds import seed_spec
@@ -125,5 +126,5 @@ def resolve_refs(refs: Sequence[SeedRef], *, world: str, key: str, file: str | P
                 file=file,
                 key=where,
             )
-        nets.append(net)
+        nets.append(set_protected(net) if ref.frozen else net)
     return nets

@@ -110,6 +110,29 @@ def test_leg_interface_neurons_survive_and_receive_no_synapses_from_the_leg(tmp_
         assert not [s for s in ind.net.synapses if s.target in ids]
 
 
+def test_frozen_legs_keep_their_own_net_and_evolve_only_their_interface_weights(tmp_path):
+    path = config(tmp_path, generations=6)
+    text = path.read_text().replace(
+        "  fore: [seed:stick-insect]", "  fore: [{net: seed:stick-insect, frozen: true}]"
+    )
+    path.write_text(text)
+    state = evolve(path, tmp_path / "run")
+    original = seed_net("stick-insect")
+    own = {(s.source, s.target): s.weight for s in original.synapses}
+    changed = 0
+    for ind in state.populations["fore"]:
+        net = ind.net
+        ifaces = {net.neuron(label).id for label in ("iface-1", "iface-2")}
+        assert {
+            (s.source, s.target): s.weight for s in net.synapses if s.source not in ifaces
+        } == own
+        assert [(n.id, n.bias) for n in net.neurons if n.id not in ifaces] == [
+            (n.id, n.bias) for n in original.neurons
+        ]
+        changed += any(s.weight != 0.0 for s in net.synapses if s.source in ifaces)
+    assert changed, "weight mutation reached the interface synapses"
+
+
 def test_same_seed_same_coevolution_and_other_seed_other_one(tmp_path):
     evolve(config(tmp_path), tmp_path / "a")
     evolve(config(tmp_path), tmp_path / "b")
