@@ -4,18 +4,26 @@ Modelled as a fan of rays in a cone around the tibia's axis, starting at the cen
 the foot cap. Each ray that meets terrain within ``radius + range`` gives a closeness
 1 - (distance beyond the foot surface) / range; the reading is ``full_reading`` times the
 largest closeness: 0 with nothing within range, ``full_reading`` (0.5) at full contact.
-All feet are cast in one ``rayTestBatch`` call per net step.
+Over bare ground the reading is computed exactly as the rays would give it; elsewhere the
+feet's rays are cast in one ``rayTestBatch`` call per net step.
 """
 
 from __future__ import annotations
 
 import math
+from bisect import bisect_right
+from collections.abc import Sequence
 
 import numpy as np
 
 from sim._pybullet import pybullet as p
 from sim.morphology import Morphology
+from sim.plane_ray import plane_hit_fraction
 from sim.robot import TERRAIN_GROUP
+
+SOLID_SLACK = 0.005
+"""ul beyond a box's or height field's bounding box where its feet still cast rays. Bullet
+reported no ray hit farther than 3e-5 from a box (50,000 random rays); this is 150 times that."""
 
 
 def cone_directions(opening: float, rings: int = 1, per_ring: int = 6) -> np.ndarray:
@@ -54,7 +62,14 @@ def quaternions_to_matrices(quaternions: np.ndarray, out: np.ndarray | None = No
 
 
 class FootSensors:
-    """Ray fans of all feet of one robot; :meth:`read` gives one reading per foot."""
+    """Ray fans of all feet of one robot; :meth:`read` gives one reading per foot.
+
+    Over bare ground (the terrain's plane, farther than ``length + SOLID_SLACK`` in x from
+    every box and height field) a foot's reading is computed, not cast: the nearest ray of
+    the fan meets the plane first, and :func:`~sim.plane_ray.plane_hit_fraction` repeats
+    Bullet's arithmetic for it, so the reading is bit for bit the one the rays give. Feet
+    near other terrain bodies cast their rays (Bullet's ray test against boxes is an
+    iterative convex cast, not worth imitating)."""
 
     def __init__(self, client: int, morph: Morphology, n_feet: int) -> None:
         self.client = client
@@ -69,36 +84,107 @@ class FootSensors:
         self.n_rays = len(self.directions)
         # columns: the foot centre offset, then every ray scaled to its length
         self._local = np.column_stack([self.centre, self.directions.T * self.length])
-        self._count = n_feet * self.n_rays
+        self._scale = self.length / self.range
+        # rays whose end lies this close (ul) above the lowest end may be the nearest hit
+        self._tie = 1e-9 * self.length
+        self.set_terrain(0.0, float("inf"), [])
+
+    def set_terrain(
+        self,
+        floor: float,
+        top: float,
+        solids: Sequence[tuple[Sequence[float], Sequence[float]]],
+    ) -> None:
+        """The terrain the rays can meet: the plane's level ``floor``, the highest point
+        ``top`` and the bounding boxes (min, max corners) of every other terrain body."""
+        self._floor = floor
+        self._reach = top + self.length
+        margin = self.length + SOLID_SLACK
+        zones: list[list[float]] = []
+        for low, high in sorted(solids, key=lambda box: box[0][0]):
+            start, end = low[0] - margin, high[0] + margin
+            if zones and start <= zones[-1][1]:
+                zones[-1][1] = max(zones[-1][1], end)
+            else:
+                zones.append([start, end])
+        self._zone_starts = [zone[0] for zone in zones]
+        self._zone_ends = [zone[1] for zone in zones]
 
     def read(
         self,
-        positions: np.ndarray,
+        positions: np.ndarray | Sequence[Sequence[float]],
         rotations: np.ndarray,
         out: np.ndarray,
-        top: float = float("inf"),
+        *,
+        cast_all: bool = False,
     ) -> None:
         """Fill ``out`` with each foot's reading from tibia link frames: positions (n, 3)
-        and rotation matrices (n, 3, 3). ``top`` is the highest terrain point: a foot whose
-        cap centre is more than the ray length above it reads 0 without casting (the same
-        reading the rays would give, for a fraction of the cost: rays are most of the
-        executor's overhead). Few numpy calls: at 1-6 feet each costs more than the
-        arithmetic."""
+        and rotation matrices (n, 3, 3). A foot whose cap centre is more than the ray length
+        above the terrain's top reads 0 without casting (what the rays would give).
+        ``cast_all`` casts every ray of every foot (the reference the shortcuts must equal)."""
+        # the centre offset and the rays in world axes; one matrix product for all feet
+        # (kept as is: BLAS rounds it, and the rays must start and end where they did)
+        frames = (rotations @ self._local).tolist()
+        if isinstance(positions, np.ndarray):
+            positions = positions.tolist()
+        reach = float("inf") if cast_all else self._reach
+        cast: list[tuple[int, tuple[float, float, float], list, list, list]] = []
+        for foot, ((px, py, pz), (wx, wy, wz)) in enumerate(zip(positions, frames, strict=True)):
+            cz = pz + wz[0]
+            if not cz <= reach:
+                out[foot] = 0.0
+                continue
+            centre = (px + wx[0], py + wy[0], cz)
+            if cast_all or self._near_solid(centre[0]):
+                cast.append((foot, centre, wx, wy, wz))
+                continue
+            reading = self._over_plane(centre, wx, wy, wz)
+            if reading is None:
+                cast.append((foot, centre, wx, wy, wz))
+            else:
+                out[foot] = reading
+        if cast:
+            self._cast(cast, out)
+
+    def _near_solid(self, x: float) -> bool:
+        k = bisect_right(self._zone_starts, x) - 1
+        return k >= 0 and x <= self._zone_ends[k]
+
+    def _over_plane(
+        self, centre: tuple[float, float, float], wx: list, wy: list, wz: list
+    ) -> float | None:
+        """The reading of a foot whose rays can meet only the plane, or None when its centre
+        is not above the plane (then the rays are cast)."""
+        cx, cy, cz = centre
+        floor = self._floor
+        if not cz - floor > 0.0:
+            return None
+        offsets = wz[1:]
+        lowest = min(offsets)
+        if (lowest + cz) - floor > 0.0:
+            return 0.0  # even the lowest ray ends above the plane: every ray misses
+        # the ray ending lowest meets the plane first; near-ties are all computed exactly
+        tie = lowest + self._tie
+        fraction = 1.0
+        for ray, offset in enumerate(offsets, 1):
+            if offset <= tie:
+                end = (cx + wx[ray], cy + wy[ray], cz + offset)
+                fraction = min(fraction, plane_hit_fraction(centre, end, floor))
+        closeness = (1.0 - fraction) * self._scale
+        return self.full * (closeness if closeness < 1.0 else 1.0)
+
+    def _cast(self, feet: list, out: np.ndarray) -> None:
+        """Cast the rays of ``feet`` (foot, centre, world x, y, z rows) in one call."""
         rays = self.n_rays
-        world = rotations @ self._local  # (n, 3, 1 + rays): centre offset and rays in world
-        centres = positions + world[:, :, 0]
-        reach = top + self.length
-        cast = [foot for foot, z in enumerate(centres[:, 2].tolist()) if z <= reach]
-        out[:] = 0.0
-        if not cast:
-            return
-        if len(cast) < self.n_feet:
-            world, centres = world[cast], centres[cast]
-        ends = (world[:, :, 1:] + centres[:, :, None]).transpose(0, 2, 1).reshape(-1, 3)
-        starts = [centre for centre in centres.tolist() for _ in range(rays)]
+        starts = [centre for _, centre, _, _, _ in feet for _ in range(rays)]
+        ends = [
+            (cx + wx[ray], cy + wy[ray], cz + wz[ray])
+            for _, (cx, cy, cz), wx, wy, wz in feet
+            for ray in range(1, rays + 1)
+        ]
         hits = p.rayTestBatch(
             starts,
-            ends.tolist(),
+            ends,
             collisionFilterMask=TERRAIN_GROUP,
             numThreads=1,  # 0 (all threads) measured slower at 42 rays: 46 vs 39 us
             physicsClientId=self.client,
@@ -106,7 +192,7 @@ class FootSensors:
         # Closeness falls with the hit fraction (a miss reports 1.0, i.e. closeness 0), so
         # the nearest ray of each foot gives its reading.
         fractions = [hit[2] for hit in hits]
-        scale, full = self.length / self.range, self.full
-        for k, foot in enumerate(cast):
+        scale, full = self._scale, self.full
+        for k, (foot, *_) in enumerate(feet):
             closeness = (1.0 - min(fractions[k * rays : (k + 1) * rays])) * scale
             out[foot] = full * (closeness if closeness < 1.0 else 1.0)

@@ -36,6 +36,11 @@ class Terrain:
     top: float = 0.0
     """Height of the highest terrain point (ground level, box top or height-field peak):
     the foot sensors need not cast rays from feet well above it."""
+    solids: list[tuple[tuple[float, float, float], tuple[float, float, float]]] = field(
+        default_factory=list
+    )
+    """pybullet's bounding boxes (min, max corners) of every terrain body but the ground
+    plane: away from them the foot sensors compute their reading instead of casting."""
 
     def level_at(self, x: float) -> float:
         for start, end, level in self.profile:
@@ -122,6 +127,8 @@ def build_terrain(client: int, scenario: ResolvedScenario, origin_x: float) -> T
             )
         elif feature.kind == "rough":
             _add_rough(terrain, feature, x0)
+    # bodies[0] is the plane
+    terrain.solids = [p.getAABB(body, physicsClientId=client) for body in terrain.bodies[1:]]
     for body in terrain.bodies:
         # The mask must include the group of rays (TERRAIN_GROUP, Bullet's default).
         p.setCollisionFilterGroupMask(

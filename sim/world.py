@@ -158,21 +158,16 @@ class World:
         self.joint_high = self._ends.max(axis=1)
         self._half_span = 0.5 * (self._ends[:, 1] - self._ends[:, 0])
         self._centre = 0.5 * (self._ends[:, 1] + self._ends[:, 0])
-        self._mapped = np.zeros(n_joints)
         bone = morph.backbone
         self._forces = [
             morph.servo.max_force if slot is not None else bone.max_force  # type: ignore[union-attr]
             for slot in self.joint_slots
         ]
+        self._position_gains = [morph.servo.position_gain] * n_joints
+        self._velocity_gains = [morph.servo.velocity_gain] * n_joints
+        self._targets = np.zeros(n_joints)
         self.n_sensors = len(self.sensor_labels)
         self.n_motors = len(self.motor_labels)
-        if self.amos:  # every joint angle in motor order, then the feet
-            self._angle_slots = np.arange(n_joints)
-            self._foot_slots = np.arange(n_joints, self.n_sensors)
-        else:  # per leg three angles then the foot
-            slots = np.arange(self.n_sensors).reshape(len(legs), 4)
-            self._angle_slots = slots[:, :3].ravel()
-            self._foot_slots = slots[:, 3].copy()
         self._joint_ids: list[int] = []
         # State read after every step() (preallocated, overwritten in place).
         self.joint_angles = np.zeros(n_joints)
@@ -187,10 +182,16 @@ class World:
         self.feet_z = np.zeros(len(legs))
         self._foot_pos = np.zeros((len(legs), 3))
         self._foot_rot = np.zeros((len(legs), 9))
+        self._foot_z = self._foot_pos[:, 2]
+        self._foot_rot_stack = self._foot_rot.reshape(-1, 3, 3)
         self._sensors = np.zeros(self.n_sensors)
-        self._noise_buf = np.zeros(max(self.n_sensors, self.n_motors))
+        self._sensor_views()
+        # one step's noise, sensors then motors, drawn in one call by sense()
+        self._noise_buf = np.zeros(self.n_sensors + self.n_motors)
+        self._sensor_noise = self._noise_buf[: self.n_sensors]
+        self._motor_noise = self._noise_buf[self.n_sensors :]
+        self._motor_noise_drawn = False
         self.motor_command = np.zeros(self.n_motors)
-        self._sent_targets: list[float] = [float("nan")] * self.n_motors
         self._rng = np.random.default_rng(0)
         self.physics_steps_per_net_step = max(1, round(morph.control_period / options.time_step))
         self.vaam: VaamLayer | None = None
@@ -216,6 +217,24 @@ class World:
             return self.morph.backbone.range  # type: ignore[union-attr]
         leg, joint = slot
         return self.morph.legs[self.legs[leg].leg_type].ranges[JOINTS[joint]]
+
+    def _sensor_views(self) -> None:
+        """Views that let sense() write angles and foot readings into the sensor vector with
+        one ufunc each (no index arrays): in AMOS order every angle then every foot, else
+        per leg three angles then the foot."""
+        n_joints, n_legs = len(self.joint_slots), len(self.legs)
+        if self.amos:
+            shape = (n_joints,)
+            self._angle_view = self._sensors[:n_joints]
+            self._foot_view = self._sensors[n_joints:]
+        else:
+            shape = (n_legs, 3)
+            per_leg = self._sensors.reshape(n_legs, 4)
+            self._angle_view = per_leg[:, :3]
+            self._foot_view = per_leg[:, 3]
+        self._angle_source = self.joint_angles.reshape(shape)
+        self._centre_view = self._centre.reshape(shape)
+        self._half_span_view = self._half_span.reshape(shape)
 
     def _labels(self, names: tuple[str, ...]) -> tuple[str, ...]:
         if len(self.legs) == 1:
@@ -298,11 +317,13 @@ class World:
             rail=self._rail(),
         )
         self._configure_robot()
+        terrain = self.terrain
+        self.feet_sensors.set_terrain(terrain.lowest, terrain.top, terrain.solids)
         self.motor_command[:] = 0.0
+        self._motor_noise_drawn = False
         if self.vaam is not None:
             self.vaam.reset()
-        self._sent_targets = [float("nan")] * self.n_motors  # a new body has no targets yet
-        self._send_targets(np.zeros(self.n_motors))
+        self._start_servos()
         self._read_state()
 
     def _configure_robot(self) -> None:
@@ -346,61 +367,86 @@ class World:
                 p.changeDynamics(robot.body_id, foot, frictionAnchor=1, physicsClientId=c)
 
     def sense(self) -> np.ndarray:
-        """Sensor vector: angles mapped to [-1, 1] and foot readings, plus noise."""
+        """Sensor vector: angles mapped to [-1, 1] and foot readings, plus noise.
+
+        With noise on, this draws the noise of the whole step, sensors then motors, in one
+        call (the same numbers, in the same order, as two draws); the next act() uses the
+        motor part."""
         s = self._sensors
-        mapped = self._mapped
-        np.subtract(self.joint_angles, self._centre, out=mapped)
-        mapped /= self._half_span
-        s[self._angle_slots] = mapped
-        s[self._foot_slots] = self.foot_readings
+        angles = self._angle_view
+        np.subtract(self._angle_source, self._centre_view, out=angles)
+        np.divide(angles, self._half_span_view, out=angles)
+        self._foot_view[:] = self.foot_readings
         if self.noise > 0:
-            buf = self._noise_buf[: self.n_sensors]
+            buf = self._noise_buf
             self._rng.standard_normal(out=buf)
-            s += self.noise * buf
+            np.multiply(buf, self.noise, out=buf)
+            s += self._sensor_noise
+            self._motor_noise_drawn = True
         return s
 
     def act(self, motors: np.ndarray) -> None:
         """Servo targets from motor values in [-1, 1] (noise added, then clipped); with the
         VAAM layer the net's outputs pass through it first (foot forces of the last step)."""
         command = self.motor_command
-        command[:] = motors if self.vaam is None else self.vaam.apply(motors, self.foot_forces)
+        source = motors if self.vaam is None else self.vaam.apply(motors, self.foot_forces)
         if self.noise > 0:
-            buf = self._noise_buf[: self.n_motors]
-            self._rng.standard_normal(out=buf)
-            command += self.noise * buf
-        np.clip(command, -1.0, 1.0, out=command)
+            noise = self._motor_noise
+            if not self._motor_noise_drawn:  # act() without sense() first
+                self._rng.standard_normal(out=noise)
+                np.multiply(noise, self.noise, out=noise)
+            np.add(source, noise, out=command)
+            self._motor_noise_drawn = False
+        else:
+            command[:] = source
+        # np.clip costs 5 us on 3 values; minimum then maximum gives the same numbers
+        np.minimum(command, 1.0, out=command)
+        np.maximum(command, -1.0, out=command)
         self._send_targets(command)
 
-    def _send_targets(self, command: np.ndarray) -> None:
-        """Servo targets, one call per joint: only setJointMotorControl2 takes maxVelocity.
+    def _start_servos(self) -> None:
+        """First servo commands of a new body, one call per joint: only setJointMotorControl2
+        passes maxVelocity. The server keeps it in the joint motor (its velocity clamp), and
+        position commands without it leave it alone, so later targets go in one array call.
 
         (``changeDynamics(maxJointVelocity=...)`` is no substitute: it clamps every
         coordinate of the body inside the solver and kicked the rail carriage to 0.8 ul/s.)
-        A joint whose target equals the one it already has (a saturated motor, a constant
-        output) is skipped: the servo keeps no other state, so the physics is the same.
         """
-        targets = (self._centre + command * self._half_span).tolist()
         robot = self.robot
         assert robot is not None
-        body, client, servo = robot.body_id, self.client, self.morph.servo
-        control = p.setJointMotorControl2
-        mode = p.POSITION_CONTROL
-        sent, forces = self._sent_targets, self._forces
-        for k, (joint, target) in enumerate(zip(self._joint_ids, targets, strict=True)):
-            if target == sent[k]:
-                continue
-            sent[k] = target
-            control(
-                body,
+        servo = self.morph.servo
+        for joint, target, force in zip(self._joint_ids, self._centre, self._forces, strict=True):
+            p.setJointMotorControl2(
+                robot.body_id,
                 joint,
-                mode,
-                targetPosition=target,
-                force=forces[k],
+                p.POSITION_CONTROL,
+                targetPosition=float(target),
+                force=force,
                 positionGain=servo.position_gain,
                 velocityGain=servo.velocity_gain,
                 maxVelocity=servo.max_velocity,
-                physicsClientId=client,
+                physicsClientId=self.client,
             )
+
+    def _send_targets(self, command: np.ndarray) -> None:
+        """Servo targets for motor values ``command``, all joints in one call (the velocity
+        clamp stays from :meth:`_start_servos`; resending an unchanged target changes
+        nothing: the motor keeps no other state)."""
+        targets = self._targets
+        np.multiply(command, self._half_span, out=targets)
+        targets += self._centre
+        robot = self.robot
+        assert robot is not None
+        p.setJointMotorControlArray(
+            robot.body_id,
+            self._joint_ids,
+            p.POSITION_CONTROL,
+            targetPositions=targets.tolist(),
+            forces=self._forces,
+            positionGains=self._position_gains,
+            velocityGains=self._velocity_gains,
+            physicsClientId=self.client,
+        )
 
     def step(self, n: int = 10) -> None:
         """Advance ``n`` physics steps, then read the state once.
@@ -452,13 +498,11 @@ class World:
         c = self.client
         links = p.getLinkStates(robot.body_id, robot.feet, physicsClientId=c)
         matrix = p.getMatrixFromQuaternion
-        self._foot_pos[:] = [link[4] for link in links]
+        positions = [link[4] for link in links]
+        self._foot_pos[:] = positions
         self._foot_rot[:] = [matrix(link[5]) for link in links]
-        self.feet_z[:] = self._foot_pos[:, 2]
-        assert self.terrain is not None
-        self.feet_sensors.read(
-            self._foot_pos, self._foot_rot.reshape(-1, 3, 3), self.foot_readings, self.terrain.top
-        )
+        self.feet_z[:] = self._foot_z
+        self.feet_sensors.read(positions, self._foot_rot_stack, self.foot_readings)
         contacts, forces = self.foot_contacts, self.foot_forces
         contacts[:] = False
         forces[:] = 0.0
