@@ -6,6 +6,9 @@ For N = 10, 20, 40 neurons (4 inputs, 3 outputs, the rest hidden) at full and at
 connectivity, the same random net runs in both runtimes, side by side in one process.
 Also prints the cost of delay support: the same net with half its synapses delayed by
 1-4 steps against the delay-free net. Ratios are what to read; absolute times drift.
+Rounds of the runtimes alternate (``--steps`` calls each, a quarter as many for
+neat-python) and each runtime's fastest of ``--repeats`` rounds counts, so load from
+other processes on the machine disturbs the ratios little.
 Needs neat-python for the comparison column (pip install -e '.[compare]').
 """
 
@@ -13,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -51,16 +55,21 @@ def neat_network(net: Net):
     return RecurrentNetwork([n.id for n in net.inputs], [n.id for n in net.outputs], node_evals)
 
 
-def time_per_call(step, inputs: np.ndarray, steps: int, repeats: int) -> float:
-    """Fastest round's microseconds per call, over ``repeats`` rounds of ``steps`` calls
-    (the minimum is the least disturbed by other load on the machine)."""
-    rounds = []
+def time_per_call(
+    steppers: dict[str, tuple[Callable, Sequence, int]], repeats: int
+) -> dict[str, float]:
+    """Fastest round's microseconds per call of each stepper (name -> (step, inputs, calls)).
+
+    Rounds of the runtimes alternate, so a burst of load from other processes hits them
+    alike, and the minimum over ``repeats`` rounds is the least disturbed figure."""
+    best = dict.fromkeys(steppers, float("inf"))
     for _ in range(repeats):
-        start = time.perf_counter()
-        for t in range(steps):
-            step(inputs[t % len(inputs)])
-        rounds.append((time.perf_counter() - start) / steps * 1e6)
-    return float(np.min(rounds))
+        for name, (step, inputs, calls) in steppers.items():
+            start = time.perf_counter()
+            for t in range(calls):
+                step(inputs[t % len(inputs)])
+            best[name] = min(best[name], (time.perf_counter() - start) / calls * 1e6)
+    return best
 
 
 def main() -> None:
@@ -87,12 +96,18 @@ def main() -> None:
         for connectivity in (1.0, 0.25):
             net = random_net(n, connectivity, rng)
             controller = compile_net(net)
-            ours = time_per_call(controller.step, inputs, args.steps, args.repeats)
             delayed = compile_net(random_net(n, connectivity, np.random.default_rng(7), True))
-            with_delays = time_per_call(delayed.step, inputs, args.steps, args.repeats)
+            steppers = {
+                "ours": (controller.step, inputs, args.steps),
+                "delayed": (delayed.step, inputs, args.steps),
+            }
             if have_neat:
                 network = neat_network(net)
-                theirs = time_per_call(network.activate, inputs_list, args.steps // 4, args.repeats)
+                steppers["neat"] = (network.activate, inputs_list, args.steps // 4)
+            times = time_per_call(steppers, args.repeats)
+            ours, with_delays = times["ours"], times["delayed"]
+            if have_neat:
+                theirs = times["neat"]
                 # same dynamics, so the comparison is fair: check one trajectory agrees
                 controller.reset()
                 a = [controller.step(x) for x in inputs[:20]][-1]

@@ -15,112 +15,84 @@ downstream at time t + k (the return of call c + k - 1): a chain of k synapses d
 signal by k steps, and a synapse with delay d adds d more. Neuron state persists between
 calls until :meth:`CompiledNet.reset`.
 
-Weights live in one dense matrix with an n x (n + 1) block per delay (the extra column
-carries the biases); ``step`` does one matrix-vector product over the delayed outputs,
-read in place from a doubled ring buffer when most delays up to the longest occur, or
-gathered when few do, with no Python loop over synapses or delays.
+The state lives in two flat buffers (:mod:`nets.layout`) and ``step`` is one call of a
+numba kernel (:mod:`nets.kernel`) that walks the synapses in the net's order; a delay
+costs nothing extra, it only moves where a synapse reads in the history.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from nets.errors import InputError
+from nets.layout import (
+    ACTIVATION,
+    BIAS,
+    HISTORY,
+    LENGTH,
+    N_INPUTS,
+    N_OVERRIDES,
+    NOW,
+    OVERRIDE_AT,
+    OVERRIDE_VALUE,
+    STEPS,
+    WEIGHTS,
+    pack,
+)
 from nets.model import Net
-from nets.transfer import TRANSFER_FUNCTIONS
-
-
-def _as_slice(index: np.ndarray) -> slice | np.ndarray:
-    """A contiguous index array as a slice (cheaper to assign through), else unchanged."""
-    if index.size == 0:
-        return slice(0, 0)
-    if np.array_equal(index, np.arange(index[0], index[0] + index.size)):
-        return slice(int(index[0]), int(index[0]) + index.size)
-    return index
 
 
 class CompiledNet:
     """Stateful runtime of one net, with stimulation (clamp) and lesion (silence) hooks."""
 
     def __init__(self, net: Net) -> None:
+        from nets.kernel import step_net  # numba loads on the first compiled net only
+
         self.net = net
         n = len(net.neurons)
-        width = n + 1  # a history row: the n outputs and a constant 1 that carries the biases
-        index = {neuron.id: i for i, neuron in enumerate(net.neurons)}
-        self.input_index = np.array([index[x.id] for x in net.inputs], dtype=np.intp)
-        self.output_index = np.array([index[x.id] for x in net.outputs], dtype=np.intp)
-        self._inputs_at = _as_slice(self.input_index)
-        self._outputs_at = _as_slice(self.output_index)
-        self.bias = np.array([neuron.bias for neuron in net.neurons], dtype=float)
-        self.bias[self.input_index] = 0.0
-
-        delays = sorted({s.delay for s in net.synapses}) or [0]
-        self.delays = np.array(delays, dtype=np.intp)
-        longest = int(self.delays.max())
-        # at least two rows, so the new outputs never overwrite the ones being read
-        self.history_length = length = max(2, longest + 1)
-        self._delay_free = delays == [0]
-        # Two layouts for delays. Dense (most delays 0..D present): the history is kept
-        # twice over, so the rows of o(t-D) .. o(t) always stand side by side and the
-        # product reads them in place; blocks run from delay D down to 0. Sparse (few
-        # delays spread wide, like the AMOS delay lines): only the rows of the delays
-        # present are gathered; blocks in delay order.
-        self._dense_delays = not self._delay_free and 2 * len(delays) >= longest + 1
-        if self._dense_delays:
-            self._delay_slot = {d: longest - d for d in range(longest + 1)}
-        else:
-            self._delay_slot = {d: k for k, d in enumerate(delays)}
-        blocks = len(set(self._delay_slot.values()))
-        self._base_weights = np.zeros((n, blocks * width))
-        for syn in net.synapses:
-            column = self._delay_slot[syn.delay] * width + index[syn.source]
-            self._base_weights[index[syn.target], column] = syn.weight
-        self._base_weights[:, self._delay_slot[delays[0]] * width + n] = self.bias
-        self.weights = self._base_weights.copy()
-        self._n = n
-        self._width = width
-        rows = (np.arange(length)[:, None] - self.delays[None, :]) % length
-        self._delayed_rows = [rows[i] for i in range(length)]  # rows of o(t-d0), o(t-d1), ...
-        self._next = [(i + 1) % length for i in range(length)]
-
-        groups: dict[str, list[int]] = {}
-        for i, neuron in enumerate(net.neurons):
-            if neuron.role != "input":
-                groups.setdefault(neuron.transfer, []).append(i)
-        self._all_tanh = set(groups) <= {"tanh"}
-        self._groups = [
-            (TRANSFER_FUNCTIONS[name], _as_slice(np.array(idx, dtype=np.intp)))
-            for name, idx in groups.items()
-        ]
-
+        layout = pack(net)
+        self._layout = layout
+        self._floats, self._ints = layout.floats, layout.ints
+        self.input_index = np.array([net.index_of(x.id) for x in net.inputs], dtype=np.intp)
+        self.output_index = np.array([net.index_of(x.id) for x in net.outputs], dtype=np.intp)
+        self.bias = layout.floats_of(BIAS, n).copy()
+        self.delays = np.array(sorted({s.delay for s in net.synapses}) or [0], dtype=np.intp)
+        self.history_length = int(layout.ints[LENGTH])
+        length = self.history_length
+        # the ring, kept twice over (rows r and r + length are the same time step); the
+        # last column of a row is a constant 0 that the kernel's padding reads
+        rows = layout.floats_of(HISTORY, 2 * length * (n + 1)).reshape(2 * length, n + 1)
+        self._history = rows[:, :n]
+        self._weights = layout.floats_of(WEIGHTS, layout.entries)
+        self._base_weights = self._weights.copy()
+        self._activation = layout.floats_of(ACTIVATION, n)
+        self._override_at = layout.ints_of(OVERRIDE_AT, n)
+        self._override_value = layout.floats_of(OVERRIDE_VALUE, n)
         self._clamped: dict[int, float] = {}
         self._silenced_neurons: set[int] = set()
-        self._override_index = np.zeros(0, dtype=np.intp)
-        self._override_value = np.zeros(0)
+        self.step = _stepper(step_net, self._floats, self._ints, len(net.outputs))
 
-        self._activation = np.zeros(n)
-        self._scratch = np.zeros(n)
-        self.history = np.zeros((2 * length if self._dense_delays else length, width))
-        self.history[:, n] = 1.0
-        # views made once: slicing a row costs as much as the arithmetic done on it
-        self._row = [self.history[i] for i in range(length)]
-        self._head = [self.history[i, :n] for i in range(length)]
-        if self._dense_delays:
-            flat = self.history.reshape(-1)
-            self._mirror = [self.history[i + length] for i in range(length)]
-            # rows now+1 .. now+L of the doubled buffer hold o(t-D) .. o(t), in order
-            self._window = [flat[(i + 1) * width : (i + length + 1) * width] for i in range(length)]
-        self._now = 0
-        self.steps_taken = 0
+    def __reduce__(self) -> tuple:
+        """Pickle as the net plus the state buffers (the step closure is rebuilt)."""
+        state = (self._floats, self._ints, self._clamped, self._silenced_neurons)
+        return (_unpickle, (self.net, *state))
 
     # ---- state ---------------------------------------------------------------------
+    @property
+    def steps_taken(self) -> int:
+        """Number of ``step`` calls since construction or the last reset."""
+        return int(self._ints[STEPS])
+
     def reset(self, outputs: np.ndarray | None = None) -> None:
         """Forget all state: outputs (and their history) zero, or set to ``outputs``."""
-        self.history[:, : self._n] = 0.0 if outputs is None else np.asarray(outputs, dtype=float)
+        self._history[:] = 0.0 if outputs is None else np.asarray(outputs, dtype=float)
         self._activation[:] = 0.0
-        self._now = 0
-        self.steps_taken = 0
-        self._apply_overrides(self._head[0])
+        self._ints[NOW] = 0
+        self._ints[STEPS] = 0
+        count = int(self._ints[N_OVERRIDES])
+        self._history[0, self._override_at[:count]] = self._override_value[:count]
 
     @property
     def outputs(self) -> np.ndarray:
@@ -128,10 +100,11 @@ class CompiledNet:
 
         Input neurons show the sensor values of the last step: ``step`` writes them into
         the history row of their own time only, which keeps the update lean."""
-        row = self._head[self._now].copy()
+        now = int(self._ints[NOW])
+        row = self._history[now].copy()
         if self.steps_taken:
-            previous = self._head[(self._now - 1) % self.history_length]
-            row[self._inputs_at] = previous[self._inputs_at]
+            previous = self._history[(now - 1) % self.history_length]
+            row[self.input_index] = previous[self.input_index]
         return row
 
     @property
@@ -145,35 +118,11 @@ class CompiledNet:
 
     # ---- the update ----------------------------------------------------------------
     def step(self, inputs: np.ndarray | list[float] | tuple[float, ...] = ()) -> np.ndarray:
-        """Advance one time step with sensor values ``inputs``; return the motor outputs."""
-        now = self._now
-        current = self._head[now]
-        current[self._inputs_at] = inputs
-        overrides = self._override_index.size
-        if overrides:
-            current[self._override_index] = self._override_value
-        activation = self._activation
-        if self._delay_free:
-            np.dot(self.weights, self._row[now], out=activation)
-        elif self._dense_delays:
-            self._mirror[now][:] = self._row[now]
-            np.dot(self.weights, self._window[now], out=activation)
-        else:
-            delayed = self.history.take(self._delayed_rows[now], axis=0).ravel()
-            np.dot(self.weights, delayed, out=activation)
+        """Advance one time step with sensor values ``inputs``; return the motor outputs.
 
-        nxt = self._next[now]
-        new = self._head[nxt]
-        if self._all_tanh:
-            np.tanh(activation, out=new)
-        else:
-            for function, at in self._groups:
-                new[at] = function(activation[at], self._scratch[at])
-        if overrides:
-            new[self._override_index] = self._override_value
-        self._now = nxt
-        self.steps_taken += 1
-        return new[self._outputs_at].copy()
+        Each instance shadows this method with the same function bound as a closure over
+        its buffers (:func:`_stepper`), which saves the attribute look-ups of a method."""
+        return self.__dict__["step"](inputs)
 
     # ---- stimulation and lesion -----------------------------------------------------
     def clamp(self, ref: int | str, value: float | None) -> None:
@@ -199,41 +148,69 @@ class CompiledNet:
     ) -> None:
         """Lesion a synapse (all delays if ``delay`` is None); ``silenced=False`` restores it."""
         s, t = self._neuron_index(source), self._neuron_index(target)
-        slots = list(self._delay_slot.values()) if delay is None else [self._slot_of(delay)]
-        found = False
-        for k in slots:
-            column = k * self._width + s
-            if self._base_weights[t, column] != 0.0:
-                found = True
-            self.weights[t, column] = 0.0 if silenced else self._base_weights[t, column]
+        if delay is not None and delay not in self.delays:
+            raise InputError(f"no synapse with delay {delay}")
+        delays = self.delays if delay is None else [delay]
+        found = [self._layout.synapse_at.get((s, t, int(d))) for d in delays]
+        found = [k for k in found if k is not None]
         if not found:
             with_delay = "" if delay is None else f" with delay {delay}"
             raise InputError(f"no synapse {source} -> {target}{with_delay}")
+        for k in found:
+            self._weights[k] = 0.0 if silenced else self._base_weights[k]
 
     def restore(self) -> None:
         """Undo every clamp and lesion (the state of the neurons is kept)."""
-        self.weights[:] = self._base_weights
+        self._weights[:] = self._base_weights
         self._clamped.clear()
         self._silenced_neurons.clear()
         self._rebuild_overrides()
-
-    def _slot_of(self, delay: int) -> int:
-        if delay not in self._delay_slot:
-            raise InputError(f"no synapse with delay {delay}")
-        return self._delay_slot[delay]
 
     def _neuron_index(self, ref: int | str) -> int:
         return self.net.index_of(ref)
 
     def _rebuild_overrides(self) -> None:
         values = dict(self._clamped)
-        values.update({i: 0.0 for i in self._silenced_neurons})
-        self._override_index = np.array(sorted(values), dtype=np.intp)
-        self._override_value = np.array([values[i] for i in sorted(values)], dtype=float)
+        values.update(dict.fromkeys(self._silenced_neurons, 0.0))
+        at = sorted(values)
+        self._override_at[: len(at)] = at
+        self._override_value[: len(at)] = [values[i] for i in at]
+        self._ints[N_OVERRIDES] = len(at)
 
-    def _apply_overrides(self, row: np.ndarray) -> None:
-        if self._override_index.size:
-            row[self._override_index] = self._override_value
+
+def _stepper(
+    kernel: Callable[..., int], floats: np.ndarray, ints: np.ndarray, n_outputs: int
+) -> Callable[..., np.ndarray]:
+    """``CompiledNet.step`` for one net's buffers: everything it needs is a local name."""
+    empty, vector, float64 = np.empty, np.ndarray, np.dtype(np.float64)
+
+    def step(inputs: np.ndarray | list[float] | tuple[float, ...] = ()) -> np.ndarray:
+        out = empty(n_outputs)
+        if type(inputs) is not vector or inputs.dtype is not float64:
+            inputs = np.array(inputs, dtype=float).reshape(-1)  # lists, tuples, other dtypes
+        try:
+            status = kernel(inputs, floats, ints, out)
+        except TypeError:  # a read-only array, or not one-dimensional (slow but rare)
+            status = kernel(np.array(inputs, dtype=float).reshape(-1), floats, ints, out)
+        if status:
+            n_inputs = int(ints[N_INPUTS])
+            raise ValueError(f"{np.size(inputs)} sensor values for {n_inputs} input neurons")
+        return out
+
+    step.__doc__ = CompiledNet.step.__doc__
+    return step
+
+
+def _unpickle(
+    net: Net, floats: np.ndarray, ints: np.ndarray, clamped: dict, silenced: set
+) -> CompiledNet:
+    """A compiled net with the given state: the inverse of ``CompiledNet.__reduce__``."""
+    compiled = CompiledNet(net)
+    compiled._floats[:] = floats
+    compiled._ints[:] = ints
+    compiled._clamped.update(clamped)
+    compiled._silenced_neurons.update(silenced)
+    return compiled
 
 
 def compile_net(net: Net) -> CompiledNet:
