@@ -31,10 +31,12 @@ from nets.layout import (
     ACTIVATION,
     BIAS,
     HISTORY,
+    INPUTS,
     LENGTH,
     N_INPUTS,
     N_OVERRIDES,
     NOW,
+    OUTPUTS,
     OVERRIDE_AT,
     OVERRIDE_VALUE,
     STEPS,
@@ -55,8 +57,8 @@ class CompiledNet:
         layout = pack(net)
         self._layout = layout
         self._floats, self._ints = layout.floats, layout.ints
-        self.input_index = np.array([net.index_of(x.id) for x in net.inputs], dtype=np.intp)
-        self.output_index = np.array([net.index_of(x.id) for x in net.outputs], dtype=np.intp)
+        self.input_index = layout.ints_of(INPUTS, len(net.inputs)).astype(np.intp)
+        self.output_index = layout.ints_of(OUTPUTS, len(net.outputs)).astype(np.intp)
         self.bias = layout.floats_of(BIAS, n).copy()
         self.delays = np.array(sorted({s.delay for s in net.synapses}) or [0], dtype=np.intp)
         self.history_length = int(layout.ints[LENGTH])
