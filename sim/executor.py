@@ -19,6 +19,7 @@ from nets.errors import InputError
 from scenarios import ResolvedScenario, Scenario, load_scenario
 from sim._pybullet import pybullet as p
 from sim.trace import Trace
+from sim.trial_log import TrialLog
 from sim.world import World, shared_world
 
 MAX_JOINT_VELOCITY = 50.0
@@ -208,74 +209,58 @@ def _loop(
     on_step,
 ) -> None:
     steps, warmup = result.steps, result.warmup
-    n_joints = world.n_motors
     lowest = world.terrain.lowest - BELOW_GROUND  # type: ignore[union-attr]
     body, velocities, torques = world.body_position, world.joint_velocities, world.joint_torques
     angles, contacts, feet_z = world.joint_angles, world.foot_contacts, world.feet_z
-    power = np.zeros(n_joints)
-    square = np.zeros(n_joints)
-    second = np.zeros(n_joints)
-    angle_sum = np.zeros(n_joints)
-    angle_sq = np.zeros(n_joints)
-    contact_steps = np.zeros(len(world.legs))
-    jerk_sum = 0.0
-    previous = np.zeros(n_joints)
-    before = np.zeros(n_joints)
-    height_sum = 0.0
-    support_sum = 0.0
-    carried = 0.0
-    standing = world.standing_height
-    start_x = last_x = body[0]
+    log = TrialLog(steps, world.n_motors, world.n_motors, len(world.legs))
+    log.start(body)
+    # row copies only (the sums come at the end): a numpy call per row and step
+    log_angles, log_velocities, log_torques = log.angles, log.velocities, log.torques
+    log_motors, log_contacts, log_body = log.motors, log.contacts, log.body
     step_net, sense, act, advance = compiled.step, world.sense, world.act, world.step
-    t = 0
+    fast = (0.99 * MAX_JOINT_VELOCITY) ** 2
+    logged = 0
     for t in range(steps):
         motors = step_net(sense())
         act(motors)
         advance(physics_steps)
+        # one dot product clears every joint at once (NaN fails it); the exact test after
         if not (
-            np.abs(velocities).max() < MAX_JOINT_VELOCITY
+            (velocities @ velocities < fast or np.abs(velocities).max() < MAX_JOINT_VELOCITY)
             and body[2] > lowest
             and feet_z.min() > lowest
         ):
             result.failed = True
             result.failure = _failure(world, lowest)
             break
+        log_angles[t] = angles
+        log_velocities[t] = velocities
+        log_torques[t] = torques
+        log_motors[t] = motors
+        log_contacts[t] = contacts
+        log_body[t] = body
+        logged = t + 1
         if trace is not None:
             trace.record(t, world, compiled, motors)
         if on_step is not None:
             on_step(world, t)
-        if t < warmup:
-            start_x = last_x = body[0]
-            before, previous = previous, motors
-            continue
-        # in-place numpy: at 3-18 joints each call costs more than its arithmetic
-        np.multiply(torques, velocities, out=power)
-        np.abs(power, out=power)
-        result.energy += power.sum()
-        angle_sum += angles
-        np.multiply(angles, angles, out=square)
-        angle_sq += square
-        contact_steps += contacts
-        height = body[2]
-        height_sum += height
-        held = height / standing if height < standing else 1.0
-        support_sum += held
-        x = body[0]
-        carried += (x - last_x) * held * held
-        last_x = x
-        np.multiply(previous, 2.0, out=second)
-        np.subtract(motors, second, out=second)
-        second += before
-        np.abs(second, out=second)
-        jerk_sum += second.sum()
-        before, previous = previous, motors
     result.steps_run = t + 1
     counted = max(1, result.steps_run - warmup)
+    sums = log.sums(warmup, logged, world.standing_height)
+    result.energy = sums.energy
     _finish(
-        world, result, start_x, counted, angle_sum, angle_sq, contact_steps, jerk_sum, height_sum
+        world,
+        result,
+        sums.start_x,
+        counted,
+        sums.angle_sum,
+        sums.angle_sq,
+        sums.contact_steps,
+        sums.jerk_sum,
+        sums.height_sum,
     )
-    result.support = support_sum / counted
-    result.carried_distance = carried
+    result.support = sums.support_sum / counted
+    result.carried_distance = sums.carried
 
 
 def _failure(world: World, lowest: float) -> str:

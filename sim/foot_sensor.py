@@ -154,22 +154,32 @@ class FootSensors:
         self, centre: tuple[float, float, float], wx: list, wy: list, wz: list
     ) -> float | None:
         """The reading of a foot whose rays can meet only the plane, or None when its centre
-        is not above the plane (then the rays are cast)."""
+        lies exactly on the plane (then the rays are cast)."""
         cx, cy, cz = centre
         floor = self._floor
-        if not cz - floor > 0.0:
-            return None
         offsets = wz[1:]
-        lowest = min(offsets)
-        if (lowest + cz) - floor > 0.0:
-            return 0.0  # even the lowest ray ends above the plane: every ray misses
-        # the ray ending lowest meets the plane first; near-ties are all computed exactly
-        tie = lowest + self._tie
+        height = cz - floor
+        # The ray that meets the plane first: from above, the one ending lowest; from below
+        # (a foot sunk deeper than its radius), the one ending highest. Near-ties are all
+        # computed exactly.
+        if height > 0.0:
+            lowest = min(offsets)
+            if (lowest + cz) - floor > 0.0:
+                return 0.0  # even the lowest ray ends above the plane: every ray misses
+            tie = lowest + self._tie
+            rays = [ray for ray, offset in enumerate(offsets, 1) if offset <= tie]
+        elif height < 0.0:
+            highest = max(offsets)
+            if (highest + cz) - floor < 0.0:
+                return 0.0  # even the highest ray ends below the plane: every ray misses
+            tie = highest - self._tie
+            rays = [ray for ray, offset in enumerate(offsets, 1) if offset >= tie]
+        else:
+            return None
         fraction = 1.0
-        for ray, offset in enumerate(offsets, 1):
-            if offset <= tie:
-                end = (cx + wx[ray], cy + wy[ray], cz + offset)
-                fraction = min(fraction, plane_hit_fraction(centre, end, floor))
+        for ray in rays:
+            end = (cx + wx[ray], cy + wy[ray], cz + wz[ray])
+            fraction = min(fraction, plane_hit_fraction(centre, end, floor))
         closeness = (1.0 - fraction) * self._scale
         return self.full * (closeness if closeness < 1.0 else 1.0)
 

@@ -1,0 +1,95 @@
+"""What a trial keeps of each net step for its fitness terms, summed once at the end.
+
+Summing every term in the loop cost about a dozen numpy calls per net step (at 3-18 joints
+each call costs more than its arithmetic); copying five rows costs a handful of cheap
+assignments, and the sums are taken over the whole trial in a few calls. Every sum runs
+in the order the loop ran it (``np.cumsum`` adds row after row; a row's own sum is the same
+reduction as before), so the terms are bit for bit those of per-step accumulation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class TrialSums:
+    """The per-step sums over the counted steps that the fitness terms are made of."""
+
+    start_x: float
+    """Body x after the warm-up (before the first counted step)."""
+    energy: float
+    """Sum over steps of sum over joints of |torque x velocity|."""
+    angle_sum: np.ndarray
+    angle_sq: np.ndarray
+    contact_steps: np.ndarray
+    jerk_sum: float
+    """Sum over steps of sum over motors of |m(t) - 2 m(t-1) + m(t-2)|."""
+    height_sum: float
+    support_sum: float
+    """Sum over steps of min(1, body height / standing height)."""
+    carried: float
+    """Sum over steps of (x advance) x support squared."""
+
+
+class TrialLog:
+    """Preallocated rows, one per net step: joint angles, velocities, torques, motor
+    outputs, foot contacts and body x and height. The loop writes rows ``t`` itself."""
+
+    def __init__(self, steps: int, n_joints: int, n_motors: int, n_legs: int) -> None:
+        self.angles = np.zeros((steps, n_joints))
+        self.velocities = np.zeros((steps, n_joints))
+        self.torques = np.zeros((steps, n_joints))
+        # two rows of zeros first: the motors "before" the trial, for the second difference
+        self._motors = np.zeros((steps + 2, n_motors))
+        self.motors = self._motors[2:]
+        self.contacts = np.zeros((steps, n_legs), dtype=bool)
+        # row 0 is the body before the first step: the x the first advance is measured from
+        self._body = np.zeros((steps + 1, 3))
+        self.body = self._body[1:]
+
+    def start(self, body: np.ndarray) -> None:
+        """The body position before the first step."""
+        self._body[0] = body
+
+    def sums(self, warmup: int, logged: int, standing: float) -> TrialSums:
+        """Sums over the counted steps ``warmup`` .. ``logged - 1`` (``logged`` rows were
+        written: a failed step is not). A trial failing in its warm-up counts from its
+        last logged step."""
+        warmup = min(warmup, logged)
+        steps_run = logged
+        counted = slice(warmup, steps_run)
+        power = np.abs(self.torques[counted] * self.velocities[counted]).sum(axis=1)
+        angles = self.angles[counted]
+        motors = self._motors[warmup : steps_run + 2]
+        second = np.abs(motors[2:] - motors[1:-1] * 2.0 + motors[:-2]).sum(axis=1)
+        heights = self.body[counted, 2]
+        held = np.where(heights < standing, heights / standing, 1.0)
+        x = self._body[warmup : steps_run + 1, 0]  # x before each counted step, then after
+        advance = (x[1:] - x[:-1]) * held * held
+        return TrialSums(
+            start_x=x[0],
+            energy=_running_total(power),
+            angle_sum=_running_rows(angles),
+            angle_sq=_running_rows(angles * angles),
+            contact_steps=self.contacts[counted].sum(axis=0).astype(float),
+            jerk_sum=_running_total(second),
+            height_sum=_running_total(heights),
+            support_sum=_running_total(held),
+            carried=_running_total(advance),
+        )
+
+
+def _running_total(values: np.ndarray) -> float:
+    """0.0 + v0 + v1 + ... in that order (``sum`` would add pairwise)."""
+    if len(values) == 0:
+        return 0.0
+    return float(np.cumsum(np.concatenate([[0.0], values]))[-1])
+
+
+def _running_rows(rows: np.ndarray) -> np.ndarray:
+    """zeros + row0 + row1 + ... in that order."""
+    start = np.zeros((1, rows.shape[1]))
+    return np.cumsum(np.concatenate([start, rows]), axis=0)[-1]
