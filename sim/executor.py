@@ -210,13 +210,12 @@ def _loop(
 ) -> None:
     steps, warmup = result.steps, result.warmup
     lowest = world.terrain.lowest - BELOW_GROUND  # type: ignore[union-attr]
-    body, velocities, torques = world.body_position, world.joint_velocities, world.joint_torques
-    angles, contacts, feet_z = world.joint_angles, world.foot_contacts, world.feet_z
+    body, velocities, joints = world.body_position, world.joint_velocities, world.joint_state
+    contacts, feet_z = world.foot_contacts, world.feet_z
     log = TrialLog(steps, world.n_motors, world.n_motors, len(world.legs))
     log.start(body)
     # row copies only (the sums come at the end): a numpy call per row and step
-    log_angles, log_velocities, log_torques = log.angles, log.velocities, log.torques
-    log_motors, log_contacts, log_body = log.motors, log.contacts, log.body
+    log_joints, log_motors, log_contacts, log_body = log.joints, log.motors, log.contacts, log.body
     step_net, sense, act, advance = compiled.step, world.sense, world.act, world.step
     fast = (0.99 * MAX_JOINT_VELOCITY) ** 2
     logged = 0
@@ -233,9 +232,7 @@ def _loop(
             result.failed = True
             result.failure = _failure(world, lowest)
             break
-        log_angles[t] = angles
-        log_velocities[t] = velocities
-        log_torques[t] = torques
+        log_joints[t] = joints
         log_motors[t] = motors
         log_contacts[t] = contacts
         log_body[t] = body

@@ -35,13 +35,13 @@ class TrialSums:
 
 
 class TrialLog:
-    """Preallocated rows, one per net step: joint angles, velocities, torques, motor
-    outputs, foot contacts and body x and height. The loop writes rows ``t`` itself."""
+    """Preallocated rows, one per net step: the joint state (angles, velocities, torques,
+    as ``World.joint_state``), motor outputs, foot contacts and the body position. The loop
+    writes rows ``t`` itself."""
 
     def __init__(self, steps: int, n_joints: int, n_motors: int, n_legs: int) -> None:
-        self.angles = np.zeros((steps, n_joints))
-        self.velocities = np.zeros((steps, n_joints))
-        self.torques = np.zeros((steps, n_joints))
+        self.joints = np.zeros((steps, 3, n_joints))
+        self.angles, self.velocities, self.torques = self.joints.transpose(1, 0, 2)
         # two rows of zeros first: the motors "before" the trial, for the second difference
         self._motors = np.zeros((steps + 2, n_motors))
         self.motors = self._motors[2:]

@@ -37,6 +37,7 @@ from nets.yamlio import suggest
 from scenarios.model import FLAT, ResolvedScenario, Scenario
 from sim._pybullet import pybullet as p
 from sim.foot_sensor import FootSensors
+from sim.loose_ground import add_loose_bed
 from sim.morphology import Morphology, load_morphology
 from sim.robot import (
     LegSpec,
@@ -88,15 +89,19 @@ class WorldOptions:
     between the net's motor outputs and the servos; AMOS-interface worlds only. Also
     selected by the name suffix ``+vaam`` (``hexapod:amos+vaam``)."""
     ground: str = "hard"
-    """Ground contact: 'hard' (Bullet's rigid contact) or 'soft' (compliant: contact
+    """Ground contact: 'hard' (Bullet's rigid contact), 'soft' (compliant: contact
     stiffness SOFT_GROUND_STIFFNESS and damping SOFT_GROUND_DAMPING on every terrain body,
-    the feet sink about a centimetre under the AMOS robot)."""
+    the AMOS body rides 1.2 cm lower) or 'loose' (a pit of loose gravel over the flat
+    scenario's area, ``sim.loose_ground``; rebuilt on every reset)."""
 
 
-GROUNDS = ("hard", "soft")
-SOFT_GROUND_STIFFNESS = 2.0e4
-"""N/m of pybullet's soft contact on 'soft' ground."""
-SOFT_GROUND_DAMPING = 3.0e2
+GROUNDS = ("hard", "soft", "loose")
+SOFT_GROUND_STIFFNESS = 2.0e3
+"""N/m of pybullet's soft contact on 'soft' ground: hexapod:amos (6.7 kg) rides 1.2 cm
+lower than on hard ground (body z 0.062 vs 0.074 m). The earlier 2e4 sank it 0.5 mm,
+too little to change the foot force profile. (The paper's elastic sponge, 0.523 kN/m,
+sank the body 3.4 cm, almost onto its belly.)"""
+SOFT_GROUND_DAMPING = 1.0e2
 """N s/m on 'soft' ground."""
 
 
@@ -170,19 +175,19 @@ class World:
         self.n_motors = len(self.motor_labels)
         self._joint_ids: list[int] = []
         # State read after every step() (preallocated, overwritten in place).
-        self.joint_angles = np.zeros(n_joints)
-        self.joint_velocities = np.zeros(n_joints)
-        self.joint_torques = np.zeros(n_joints)
+        self.joint_state = np.zeros((3, n_joints))
+        """Rows joint_angles, joint_velocities, joint_torques: filled in one assignment per
+        step (and logged as one row by the executor)."""
+        self.joint_angles, self.joint_velocities, self.joint_torques = self.joint_state
         self.body_position = np.zeros(3)
         self.body_orientation = np.array([0.0, 0.0, 0.0, 1.0])
         self.foot_readings = np.zeros(len(legs))
         self.foot_contacts = np.zeros(len(legs), dtype=bool)
         self.foot_forces = np.zeros(len(legs))
         """Sum of the contact normal forces on each foot (N), read after every step."""
-        self.feet_z = np.zeros(len(legs))
         self._foot_pos = np.zeros((len(legs), 3))
+        self.feet_z = self._foot_pos[:, 2]
         self._foot_rot = np.zeros((len(legs), 9))
-        self._foot_z = self._foot_pos[:, 2]
         self._foot_rot_stack = self._foot_rot.reshape(-1, 3, 3)
         self._sensors = np.zeros(self.n_sensors)
         self._sensor_views()
@@ -219,22 +224,21 @@ class World:
         return self.morph.legs[self.legs[leg].leg_type].ranges[JOINTS[joint]]
 
     def _sensor_views(self) -> None:
-        """Views that let sense() write angles and foot readings into the sensor vector with
-        one ufunc each (no index arrays): in AMOS order every angle then every foot, else
-        per leg three angles then the foot."""
+        """Views that let sense() write angles and foot readings into the sensor vector
+        without index arrays: in AMOS order every angle then every foot, else per leg three
+        angles then the foot. The angles are mapped in a contiguous buffer first (ufuncs on
+        strided views cost twice as much) and copied into their view in one call."""
         n_joints, n_legs = len(self.joint_slots), len(self.legs)
+        self._mapped = np.zeros(n_joints)
         if self.amos:
-            shape = (n_joints,)
             self._angle_view = self._sensors[:n_joints]
             self._foot_view = self._sensors[n_joints:]
+            self._mapped_view = self._mapped
         else:
-            shape = (n_legs, 3)
             per_leg = self._sensors.reshape(n_legs, 4)
             self._angle_view = per_leg[:, :3]
             self._foot_view = per_leg[:, 3]
-        self._angle_source = self.joint_angles.reshape(shape)
-        self._centre_view = self._centre.reshape(shape)
-        self._half_span_view = self._half_span.reshape(shape)
+            self._mapped_view = self._mapped.reshape(n_legs, 3)
 
     def _labels(self, names: tuple[str, ...]) -> tuple[str, ...]:
         if len(self.legs) == 1:
@@ -290,13 +294,16 @@ class World:
         self._rng = rng
         self.noise = self.options.noise if noise is None else noise
         c = self.client
-        if self.terrain is None or self.scenario != scenario:
+        loose = self.options.ground == "loose"  # grains move: rebuilt for every trial
+        if self.terrain is None or self.scenario != scenario or loose:
             p.resetSimulation(physicsClientId=c)
             self._setup_engine()
             self.shapes = ShapeCache(c)
             self.robot = None
             self.terrain = build_terrain(c, scenario, self.start_x)
             self.scenario = scenario
+            if loose:
+                add_loose_bed(self.terrain)
             if self.options.ground == "soft":
                 for body in self.terrain.bodies:
                     p.changeDynamics(
@@ -318,7 +325,9 @@ class World:
         )
         self._configure_robot()
         terrain = self.terrain
-        self.feet_sensors.set_terrain(terrain.lowest, terrain.top, terrain.solids)
+        # where the plane (bodies[0]) really is: the computed readings assume rays meet it there
+        plane = p.getBasePositionAndOrientation(terrain.bodies[0], physicsClientId=c)
+        self.feet_sensors.set_terrain(plane[0][2], terrain.top, terrain.solids)
         self.motor_command[:] = 0.0
         self._motor_noise_drawn = False
         if self.vaam is not None:
@@ -373,10 +382,11 @@ class World:
         call (the same numbers, in the same order, as two draws); the next act() uses the
         motor part."""
         s = self._sensors
-        angles = self._angle_view
-        np.subtract(self._angle_source, self._centre_view, out=angles)
-        np.divide(angles, self._half_span_view, out=angles)
-        self._foot_view[:] = self.foot_readings
+        mapped = self._mapped
+        np.subtract(self.joint_angles, self._centre, out=mapped)
+        np.divide(mapped, self._half_span, out=mapped)
+        self._angle_view[...] = self._mapped_view
+        self._foot_view[...] = self.foot_readings
         if self.noise > 0:
             buf = self._noise_buf
             self._rng.standard_normal(out=buf)
@@ -492,26 +502,27 @@ class World:
         robot = self.robot
         assert robot is not None
         angles, velocities, _, torques = zip(*states, strict=True)
-        self.joint_angles[:] = angles
-        self.joint_velocities[:] = velocities
-        self.joint_torques[:] = torques
+        self.joint_state[:] = (angles, velocities, torques)
         c = self.client
-        links = p.getLinkStates(robot.body_id, robot.feet, physicsClientId=c)
+        feet = robot.feet
+        links = p.getLinkStates(robot.body_id, feet, physicsClientId=c)
         matrix = p.getMatrixFromQuaternion
         positions = [link[4] for link in links]
-        self._foot_pos[:] = positions
+        self._foot_pos[:] = positions  # feet_z is a view of its z column
         self._foot_rot[:] = [matrix(link[5]) for link in links]
-        self.feet_z[:] = self._foot_z
         self.feet_sensors.read(positions, self._foot_rot_stack, self.foot_readings)
-        contacts, forces = self.foot_contacts, self.foot_forces
-        contacts[:] = False
-        forces[:] = 0.0
-        feet = robot.feet
-        for contact in p.getContactPoints(bodyA=robot.body_id, physicsClientId=c):
-            if contact[2] != robot.body_id and contact[3] in feet:
+        # every contact of the robot in one query, split per foot in Python lists (a numpy
+        # scalar write per contact point costs more than the list and one assignment)
+        touching = [False] * len(feet)
+        forces = [0.0] * len(feet)
+        body = robot.body_id
+        for contact in p.getContactPoints(bodyA=body, physicsClientId=c):
+            if contact[2] != body and contact[3] in feet:
                 leg = feet.index(contact[3])
-                contacts[leg] = True
+                touching[leg] = True
                 forces[leg] += contact[9]
+        self.foot_contacts[:] = touching
+        self.foot_forces[:] = forces
 
     @property
     def foot_positions(self) -> np.ndarray:
