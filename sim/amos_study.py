@@ -237,7 +237,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "cot", help="AMOS MNN gaits on hexapod:amos: speed, gait indices, cost of transport"
     )
     cot.add_argument("--world", default="hexapod:amos", help="only hexapod:amos (default)")
-    cot.add_argument("--grounds", default="hard,soft", help="comma list of hard, soft")
+    cot.add_argument("--grounds", default="hard,soft", help="comma list of hard, soft, loose")
     cot.add_argument("--gaits", default=",".join(f"{g:g}" for g in GAITS), help="mi values")
     cot.add_argument("--repeats", type=int, default=1, help="trials per gait and ground")
     cot.add_argument("--steps", type=int, default=700, help="net steps per trial (50 Hz)")

@@ -61,3 +61,38 @@ def test_cot_command_runs_with_the_vaam_layer(tmp_path):
     rows = list(csv.DictReader(open(tmp_path / "cot.csv", encoding="utf-8")))
     assert rows[0]["vaam"] == "True" and float(rows[0]["speed"]) > 0.02
     assert 5.0 < float(rows[0]["stiffness_ctr"]) < 30.0
+
+
+def test_loose_ground_trial_on_reused_world_equals_fresh_world():
+    """The gravel is rebuilt on every reset: bit-identical trials, and the MNN walks on it."""
+    from nets import seed_net
+    from sim.executor import run_trial
+    from sim.world import make_world
+
+    net = seed_net("amos-mnn", mi=0.18, world="hexapod:amos")
+    fresh = make_world("hexapod:amos", ground="loose")
+    reference = run_trial(net, fresh, "flat", 250, seed=3, warmup=100, record=True)
+    run_trial(net, fresh, "flat", 40, seed=1)
+    again = run_trial(net, fresh, "flat", 250, seed=3, warmup=100, record=True)
+    fresh.close()
+    other = make_world("hexapod:amos", ground="loose")
+    new = run_trial(net, other, "flat", 250, seed=3, warmup=100, record=True)
+    other.close()
+    for result in (again, new):
+        assert np.array_equal(result.trace.body_position, reference.trace.body_position)
+        assert result.fitness_terms == reference.fitness_terms
+    assert not reference.fallen and reference.mean_speed > 0.02
+    # the feet stand on grains that move: the bed is loose
+    assert reference.trace.body_position[100:, 2].min() > 0.03
+
+
+def test_loose_ground_only_over_the_flat_scenario():
+    from nets import seed_net
+    from nets.errors import InputError
+    from sim.executor import run_trial
+    from sim.world import make_world
+
+    world = make_world("hexapod:amos", ground="loose")
+    with pytest.raises(InputError, match="flat scenario only"):
+        run_trial(seed_net("amos-mnn", mi=0.1, world="hexapod:amos"), world, "gap", 30, seed=0)
+    world.close()

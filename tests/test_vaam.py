@@ -112,7 +112,7 @@ def vaam_trials():
     from nets import seed_net
 
     runs = {}
-    for ground in ("hard", "soft"):
+    for ground in ("hard", "soft", "loose"):
         world = make_world("hexapod:amos+vaam", ground=ground)
         net = seed_net("amos-mnn", mi=0.18, world="hexapod:amos")
         runs[ground] = run_trial(net, world, "flat", 600, seed=0, warmup=200, record=True)
@@ -135,7 +135,30 @@ def test_stiffness_drops_at_touch_down_and_rises_later_in_stance(vaam_trials):
 
 
 def test_vaam_walks_and_keeps_its_stiffness_in_a_working_band(vaam_trials):
-    for result in vaam_trials.values():
-        assert not result.failed and not result.fallen and result.mean_speed > 0.05
+    for ground, result in vaam_trials.items():
+        slowest = 0.01 if ground == "loose" else 0.05  # feet slip on rolling gravel
+        assert not result.failed and not result.fallen and result.mean_speed > slowest
         k = result.trace.stiffness[200:]
         assert 5.0 < k.mean() < 30.0
+
+
+def _stance_stiffness(result) -> float:
+    trace = result.trace
+    return float(trace.stiffness[200:, :6][trace.vaam_stance[200:]].mean())
+
+
+def test_learnt_ctr_stiffness_is_lower_on_loose_gravel_than_on_hard_ground(vaam_trials):
+    """Paper Fig. 13 (stiffer on coarse than on fine, yielding gravel): a foot landing on
+    rolling grains loads later, the force error is more negative, the joints soften."""
+    hard, loose = (_stance_stiffness(vaam_trials[g]) for g in ("hard", "loose"))
+    assert hard - loose > 0.25, (hard, loose)
+
+
+def test_learnt_ctr_stiffness_is_higher_on_elastic_soft_ground(vaam_trials):
+    """Not the paper's finding, a property of this model: on elastic ground the body rides
+    1.2 cm lower, the swinging feet meet the ground before the TC command turns, so the
+    feet are loaded earlier in the learner's stance window and the error is larger."""
+    hard, soft = (_stance_stiffness(vaam_trials[g]) for g in ("hard", "soft"))
+    assert soft - hard > 1.0, (hard, soft)
+    z = {g: vaam_trials[g].trace.body_position[200:, 2].mean() for g in ("hard", "soft")}
+    assert z["hard"] - z["soft"] > 0.008
