@@ -69,7 +69,13 @@ class FootSensors:
     the fan meets the plane first, and :func:`~sim.plane_ray.plane_hit_fraction` repeats
     Bullet's arithmetic for it, so the reading is bit for bit the one the rays give. Feet
     near other terrain bodies cast their rays (Bullet's ray test against boxes is an
-    iterative convex cast, not worth imitating)."""
+    iterative convex cast, not worth imitating).
+
+    The fan is turned into world axes in plain float arithmetic, in a fixed order: a numpy
+    matrix product goes through BLAS, whose rounding depends on the CPU's kernel (FMA or
+    not: OpenBLAS' Haswell and Sandybridge kernels give different bits), so readings, and
+    trials, would differ between machines; it also cost 7 us per net step, cold after
+    stepSimulation, on one foot."""
 
     def __init__(self, client: int, morph: Morphology, n_feet: int) -> None:
         self.client = client
@@ -82,8 +88,10 @@ class FootSensors:
         self.length = self.radius + self.range
         self.n_feet = n_feet
         self.n_rays = len(self.directions)
-        # columns: the foot centre offset, then every ray scaled to its length
-        self._local = np.column_stack([self.centre, self.directions.T * self.length])
+        self._offset = float(self.centre[2])
+        """z of the cap centre in the tibia frame (the centre lies on the tibia's axis)."""
+        self._rays = [tuple(ray) for ray in (self.directions * self.length).tolist()]
+        """Every ray scaled to its length, in the tibia frame."""
         self._scale = self.length / self.range
         # rays whose end lies this close (ul) above the lowest end may be the nearest hit
         self._tie = 1e-9 * self.length
@@ -112,35 +120,32 @@ class FootSensors:
 
     def read(
         self,
-        positions: np.ndarray | Sequence[Sequence[float]],
-        rotations: np.ndarray,
+        positions: Sequence[Sequence[float]],
+        matrices: Sequence[Sequence[float]],
         out: np.ndarray,
         *,
         cast_all: bool = False,
     ) -> None:
-        """Fill ``out`` with each foot's reading from tibia link frames: positions (n, 3)
-        and rotation matrices (n, 3, 3). A foot whose cap centre is more than the ray length
-        above the terrain's top reads 0 without casting (what the rays would give).
-        ``cast_all`` casts every ray of every foot (the reference the shortcuts must equal)."""
-        # the centre offset and the rays in world axes; one matrix product for all feet
-        # (kept as is: BLAS rounds it, and the rays must start and end where they did)
-        frames = (rotations @ self._local).tolist()
-        if isinstance(positions, np.ndarray):
-            positions = positions.tolist()
+        """Fill ``out`` with each foot's reading from tibia link frames: positions (x, y, z)
+        and row-major rotation matrices (9 numbers, as ``getMatrixFromQuaternion`` gives
+        them). A foot whose cap centre is more than the ray length above the terrain's top
+        reads 0 without casting (what the rays would give). ``cast_all`` casts every ray of
+        every foot (the reference the shortcuts must equal)."""
         reach = float("inf") if cast_all else self._reach
-        cast: list[tuple[int, tuple[float, float, float], list, list, list]] = []
-        for foot, ((px, py, pz), (wx, wy, wz)) in enumerate(zip(positions, frames, strict=True)):
-            cz = pz + wz[0]
+        offset = self._offset
+        cast: list[tuple[int, tuple[float, float, float], Sequence[float]]] = []
+        for foot, ((px, py, pz), matrix) in enumerate(zip(positions, matrices, strict=True)):
+            cz = pz + matrix[8] * offset
             if not cz <= reach:
                 out[foot] = 0.0
                 continue
-            centre = (px + wx[0], py + wy[0], cz)
+            centre = (px + matrix[2] * offset, py + matrix[5] * offset, cz)
             if cast_all or self._near_solid(centre[0]):
-                cast.append((foot, centre, wx, wy, wz))
+                cast.append((foot, centre, matrix))
                 continue
-            reading = self._over_plane(centre, wx, wy, wz)
+            reading = self._over_plane(centre, matrix)
             if reading is None:
-                cast.append((foot, centre, wx, wy, wz))
+                cast.append((foot, centre, matrix))
             else:
                 out[foot] = reading
         if cast:
@@ -151,47 +156,44 @@ class FootSensors:
         return k >= 0 and x <= self._zone_ends[k]
 
     def _over_plane(
-        self, centre: tuple[float, float, float], wx: list, wy: list, wz: list
+        self, centre: tuple[float, float, float], matrix: Sequence[float]
     ) -> float | None:
         """The reading of a foot whose rays can meet only the plane, or None when its centre
         lies exactly on the plane (then the rays are cast)."""
-        cx, cy, cz = centre
+        cz = centre[2]
         floor = self._floor
-        offsets = wz[1:]
+        _, _, _, _, _, _, m20, m21, m22 = matrix
+        drops = [m20 * x + m21 * y + m22 * z for x, y, z in self._rays]
         height = cz - floor
         # The ray that meets the plane first: from above, the one ending lowest; from below
         # (a foot sunk deeper than its radius), the one ending highest. Near-ties are all
         # computed exactly.
         if height > 0.0:
-            lowest = min(offsets)
-            if (lowest + cz) - floor > 0.0:
+            lowest = min(drops)
+            if (cz + lowest) - floor > 0.0:
                 return 0.0  # even the lowest ray ends above the plane: every ray misses
             tie = lowest + self._tie
-            rays = [ray for ray, offset in enumerate(offsets, 1) if offset <= tie]
+            rays = [ray for ray, drop in enumerate(drops) if drop <= tie]
         elif height < 0.0:
-            highest = max(offsets)
-            if (highest + cz) - floor < 0.0:
+            highest = max(drops)
+            if (cz + highest) - floor < 0.0:
                 return 0.0  # even the highest ray ends below the plane: every ray misses
             tie = highest - self._tie
-            rays = [ray for ray, offset in enumerate(offsets, 1) if offset >= tie]
+            rays = [ray for ray, drop in enumerate(drops) if drop >= tie]
         else:
             return None
         fraction = 1.0
         for ray in rays:
-            end = (cx + wx[ray], cy + wy[ray], cz + wz[ray])
+            end = _ray_end(centre, matrix, self._rays[ray])
             fraction = min(fraction, plane_hit_fraction(centre, end, floor))
         closeness = (1.0 - fraction) * self._scale
         return self.full * (closeness if closeness < 1.0 else 1.0)
 
     def _cast(self, feet: list, out: np.ndarray) -> None:
-        """Cast the rays of ``feet`` (foot, centre, world x, y, z rows) in one call."""
+        """Cast the rays of ``feet`` (foot, cap centre, rotation matrix) in one call."""
         rays = self.n_rays
-        starts = [centre for _, centre, _, _, _ in feet for _ in range(rays)]
-        ends = [
-            (cx + wx[ray], cy + wy[ray], cz + wz[ray])
-            for _, (cx, cy, cz), wx, wy, wz in feet
-            for ray in range(1, rays + 1)
-        ]
+        starts = [centre for _, centre, _ in feet for _ in range(rays)]
+        ends = [_ray_end(centre, matrix, ray) for _, centre, matrix in feet for ray in self._rays]
         hits = p.rayTestBatch(
             starts,
             ends,
@@ -203,6 +205,20 @@ class FootSensors:
         # the nearest ray of each foot gives its reading.
         fractions = [hit[2] for hit in hits]
         scale, full = self._scale, self.full
-        for k, (foot, *_) in enumerate(feet):
+        for k, (foot, _, _) in enumerate(feet):
             closeness = (1.0 - min(fractions[k * rays : (k + 1) * rays])) * scale
             out[foot] = full * (closeness if closeness < 1.0 else 1.0)
+
+
+def _ray_end(
+    centre: tuple[float, float, float], matrix: Sequence[float], ray: tuple[float, float, float]
+) -> tuple[float, float, float]:
+    """Where a ray (tibia frame) from the cap centre ends in world axes; the one formula
+    both the cast and the computed readings use."""
+    m00, m01, m02, m10, m11, m12, m20, m21, m22 = matrix
+    x, y, z = ray
+    return (
+        centre[0] + (m00 * x + m01 * y + m02 * z),
+        centre[1] + (m10 * x + m11 * y + m12 * z),
+        centre[2] + (m20 * x + m21 * y + m22 * z),
+    )

@@ -187,8 +187,8 @@ class World:
         """Sum of the contact normal forces on each foot (N), read after every step."""
         self._foot_pos = np.zeros((len(legs), 3))
         self.feet_z = self._foot_pos[:, 2]
-        self._foot_rot = np.zeros((len(legs), 9))
-        self._foot_rot_stack = self._foot_rot.reshape(-1, 3, 3)
+        self._foot_matrices: list[tuple[float, ...]] = []
+        """Row-major rotation matrix of each tibia link frame, read after every step."""
         self._sensors = np.zeros(self.n_sensors)
         self._sensor_views()
         # one step's noise, sensors then motors, drawn in one call by sense()
@@ -509,8 +509,8 @@ class World:
         matrix = p.getMatrixFromQuaternion
         positions = [link[4] for link in links]
         self._foot_pos[:] = positions  # feet_z is a view of its z column
-        self._foot_rot[:] = [matrix(link[5]) for link in links]
-        self.feet_sensors.read(positions, self._foot_rot_stack, self.foot_readings)
+        self._foot_matrices = [matrix(link[5]) for link in links]
+        self.feet_sensors.read(positions, self._foot_matrices, self.foot_readings)
         # every contact of the robot in one query, split per foot in Python lists (a numpy
         # scalar write per contact point costs more than the list and one assignment)
         touching = [False] * len(feet)

@@ -74,12 +74,10 @@ def random_frames(world: World, rng: np.random.Generator, n: int):
     quaternions /= np.linalg.norm(quaternions, axis=2, keepdims=True)
     offset = world.feet_sensors.centre[2]
     for k in range(n):
-        rotations = np.array(
-            [p.getMatrixFromQuaternion(q) for q in quaternions[k].tolist()]
-        ).reshape(-1, 3, 3)
+        matrices = [p.getMatrixFromQuaternion(q) for q in quaternions[k].tolist()]
         # place the cap centre (not the link frame) at the drawn height
-        z = rng.uniform(low, high, feet) - rotations[:, 2, 2] * offset
-        yield np.column_stack([x[k], y[k], z]), rotations
+        z = rng.uniform(low, high, feet) - np.array([m[8] for m in matrices]) * offset
+        yield np.column_stack([x[k], y[k], z]).tolist(), matrices
 
 
 @pytest.mark.parametrize("world_name", ["rail:hind", "hexapod"])
@@ -94,11 +92,11 @@ def test_computed_readings_equal_cast_rays_over_random_poses(world_name, scenari
         rng = np.random.default_rng(3)
         feet = len(world.legs)
         partial = 0
-        for positions, rotations in random_frames(world, rng, 400 if feet == 1 else 150):
+        for positions, matrices in random_frames(world, rng, 400 if feet == 1 else 150):
             fast, cast = np.zeros(feet), np.zeros(feet)
-            sensors.read(positions, rotations, fast)
-            sensors.read(positions, rotations, cast, cast_all=True)
-            assert np.array_equal(fast, cast), (positions, rotations)
+            sensors.read(positions, matrices, fast)
+            sensors.read(positions, matrices, cast, cast_all=True)
+            assert np.array_equal(fast, cast), (positions, matrices)
             partial += int(np.sum((cast > 0) & (cast < sensors.full)))
         assert partial > 10  # the test saw readings between none and full contact
     finally:
@@ -113,7 +111,7 @@ def test_readings_during_a_walk_equal_cast_rays(world_name):
 
     def check(w, t):
         cast = np.zeros(len(w.legs))
-        w.feet_sensors.read(w.foot_positions, w._foot_rot.reshape(-1, 3, 3), cast, cast_all=True)
+        w.feet_sensors.read(w.foot_positions.tolist(), w._foot_matrices, cast, cast_all=True)
         assert np.array_equal(cast, w.foot_readings)
         seen.append(cast.copy())
 

@@ -88,7 +88,7 @@ def test_foot_sensor_skipping_high_feet_reads_the_same_as_casting_every_ray(hexa
     for t in range(2 * PERIOD):
         hexapod.act(tripod(t / PERIOD, HEXAPOD_LEGS))
         hexapod.step(10)
-        rotations = hexapod._foot_rot.reshape(-1, 3, 3)
         every = np.zeros(6)
-        hexapod.feet_sensors.read(hexapod.foot_positions, rotations, every, cast_all=True)
+        positions = hexapod.foot_positions.tolist()
+        hexapod.feet_sensors.read(positions, hexapod._foot_matrices, every, cast_all=True)
         assert np.array_equal(every, hexapod.foot_readings)
