@@ -38,6 +38,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         metavar="NAME",
         help="scenario names or 'all' (default)",
     )
+    parser.add_argument(
+        "--fitness",
+        action="append",
+        default=[],
+        metavar="TERM=WEIGHT",
+        help="fitness term and weight (repeatable; default: the world's, forward_distance=1)",
+    )
     parser.add_argument("--repeats", type=int, default=20, help="trials per scenario (20)")
     parser.add_argument("--steps", type=int, default=600, help="counted net steps per trial")
     parser.add_argument("--warmup", type=int, default=20, help="net steps before counting")
@@ -67,6 +74,7 @@ def evaluate_command(args: argparse.Namespace) -> int:
         name = ref if ref not in nets else f"{ref}#{len(nets)}"
         nets[name] = resolve_net(ref, args.param if ref.startswith(SEED_PREFIX) else None)
     world_options = parse_world_options(args.world_option)
+    weights = parse_weights(args.fitness)
     scenarios = resolve_scenarios(args.world, args.scenarios)
     total = len(nets) * len(scenarios) * max(args.repeats, 0)
     with tqdm(
@@ -82,6 +90,7 @@ def evaluate_command(args: argparse.Namespace) -> int:
             noise=args.noise,
             seed=args.seed,
             world_options=world_options,
+            weights=weights,
             jobs=args.jobs,
             backend=args.backend,
             scheduler=args.scheduler,
@@ -91,3 +100,19 @@ def evaluate_command(args: argparse.Namespace) -> int:
     if args.out:
         print(f"wrote {evaluation.write_csv(args.out)}")
     return 0
+
+
+def parse_weights(items: list[str]) -> dict[str, float] | None:
+    """``TERM=WEIGHT`` strings as a weight mapping (None: the world's default weights)."""
+    from nets.errors import InputError
+
+    weights: dict[str, float] = {}
+    for item in items:
+        term, sep, text = item.partition("=")
+        try:
+            weights[term.strip()] = float(text)
+        except ValueError:
+            sep = ""
+        if not sep or not term.strip():
+            raise InputError(f"--fitness {item!r}: expected TERM=WEIGHT, e.g. carried_distance=1")
+    return weights or None

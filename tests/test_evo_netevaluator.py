@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import csv
+from pathlib import Path
 
 import pytest
 
 from evo.netevaluator import evaluate_nets
 from nets import InputError, seed_net
+
+HIND = Path(__file__).resolve().parents[1] / "configs" / "nets" / "hind.yaml"
 
 
 def nets():
@@ -69,3 +72,23 @@ def test_cli_prints_the_table_and_writes_csv(cli, tmp_path):
     rows = list(csv.DictReader(out.open()))
     assert [r["net"] for r in rows] == ["seed:stick-insect", "seed:empty"]
     assert cli("evaluate", "seed:empty", "--world", "moon").returncode == 2
+
+
+def test_cli_fitness_weights_and_world_options_change_the_scores(cli, tmp_path):
+    def fitness(*extra: str) -> float:
+        out = tmp_path / "t.csv"
+        args = ["evaluate", str(HIND), "--world", "rail:hind", "--repeats", "1"]
+        args += ["--steps", "60", "--scenarios", "flat", "--out", str(out), "--no-progress"]
+        result = cli(*args, *extra)
+        assert result.returncode == 0, result.stderr
+        return float(next(csv.DictReader(out.open()))["fitness_mean"])
+
+    distance = fitness()
+    carried_low = fitness(
+        "--fitness", "carried_distance=1", "--world-option", "rail_clearance=-0.04"
+    )
+    assert distance > 0.1
+    # on the low stop the body rests well below standing height: little is carried
+    assert carried_low < 0.5 * distance
+    bad = cli("evaluate", "seed:empty", "--world", "rail:hind", "--fitness", "carried_distance")
+    assert bad.returncode == 2 and "TERM=WEIGHT" in bad.stderr
