@@ -300,7 +300,9 @@ def test_short_coevolution_on_the_pybullet_hexapod(tmp_path):
     assert "forward_distance" in state.population[0].terms
 
 
-@pytest.mark.parametrize("name", ["hexapod_coevolution", "hexapod_from_rail"])
+@pytest.mark.parametrize(
+    "name", ["hexapod_coevolution", "hexapod_from_rail", "hexapod_coupling_only"]
+)
 def test_shipped_hexapod_coevolution_configs_validate(name):
     prepared = prepare(Path(__file__).parents[1] / "configs" / f"{name}.yaml")
     assert set(prepared.populations) == {"fore", "middle", "hind", "coupling"}

@@ -30,3 +30,22 @@ def test_shipped_net_walks_its_world_forward_on_flat_ground(name, world, steps):
     result = run_trial(net, make_world(world), load_scenario("flat"), steps, 0)
     assert not result.failed
     assert result.forward_distance > 0.1
+
+
+def test_coevolved_hexapod_carries_its_body_and_outwalks_the_uncoupled_rail_legs():
+    """The rail legs assembled without coupling drag the body (it sinks to the ground);
+    the co-evolved team carries it and walks farther (issue 5's must-show, as physics)."""
+    from nets import seed_net
+    from nets.connector import assemble
+
+    rail_legs = [load_net(NETS / f"{leg}.yaml") for leg in ("fore", "middle", "hind")]
+    uncoupled = assemble(*rail_legs, seed_net("coupling-none"))
+    coevolved = load_net(NETS / "hexapod_coevolved.yaml")
+    world = make_world("hexapod")
+    for seed in (0, 1):
+        plain = run_trial(uncoupled, world, load_scenario("flat"), 200, seed, warmup=20)
+        team = run_trial(coevolved, world, load_scenario("flat"), 200, seed, warmup=20)
+        assert plain.fallen and plain.support < 0.5
+        assert not team.fallen and team.support > 0.75
+        assert team.forward_distance > plain.forward_distance + 0.05
+        assert team.carried_distance > 3 * plain.carried_distance

@@ -1,33 +1,35 @@
 ens3-net: 1
 name: hexapod
-description: assembled from legs rail-fore/rail-middle/rail-hind and coupling coupling-ipsilateral (ipsilateral)
+description: best team of 22 generations of configs/hexapod_from_rail.yaml (legs configs/nets/fore, middle, hind; coupling from coupling-ipsilateral, mode any)
 meta:
   assembled:
     fore: rail-fore
     middle: rail-middle
     hind: rail-hind
     coupling: coupling-ipsilateral
-    mode: ipsilateral
+    mode: any
   team:
-    fore: 90
-    middle: 118
-    hind: 92
-    coupling: 93
-  generation: 24
-  individual: 14
+    fore: 81
+    middle: 66
+    hind: 75
+    coupling: 67
+  generation: 21
+  individual: 8
   parent: null
-  fitness: 0.8372723619641489
+  fitness: 0.3414420020799122
   terms:
-    body_height: 0.044312800133277305
-    energy: 27.11656924402468
+    body_height: 0.058436170651345126
+    carried_distance: 0.34082793573948134
+    energy: 23.008799647797588
     failed: 0.0
     fallen: 0.0
-    forward_distance: 0.7038455214491978
-    jerk: 0.982384769039012
-    mean_speed: 0.04692303476327985
-    oscillation: 0.2643400705963836
-    smooth_oscillation: 0.024422005755963858
+    forward_distance: 0.4069153868898721
+    jerk: 0.9482060765312375
+    mean_speed: 0.02712769245932481
+    oscillation: 0.32162121075218697
+    smooth_oscillation: 0.03070331702154238
     stuck: 0.0
+    support: 0.8499879512843569
 neurons:
 - {id: 1, role: input, label: R1.TC-angle}
 - {id: 2, role: input, label: R1.CTr-angle}
@@ -54,358 +56,559 @@ neurons:
 - {id: 23, role: input, label: L3.FTi-angle}
 - {id: 24, role: input, label: L3.foot}
 - {id: 25, role: output, label: R1.TC-motor, bias: -0.5527797496618354}
-- {id: 26, role: output, label: R1.CTr-motor, bias: -0.40558383679752047}
-- {id: 27, role: output, label: R1.FTi-motor, bias: 0.4469104051340178}
+- {id: 26, role: output, label: R1.CTr-motor, bias: -0.72622858881065}
+- {id: 27, role: output, label: R1.FTi-motor, bias: 0.8841374653409382}
 - {id: 28, role: output, label: R2.TC-motor, bias: 0.8741909351827747}
 - {id: 29, role: output, label: R2.CTr-motor, bias: -0.9801047522834045}
-- {id: 30, role: output, label: R2.FTi-motor, bias: 1.010129798024796}
-- {id: 31, role: output, label: R3.TC-motor, bias: -0.4459422004357953}
+- {id: 30, role: output, label: R2.FTi-motor, bias: 1.0290502257785854}
+- {id: 31, role: output, label: R3.TC-motor, bias: -0.13298060886038715}
 - {id: 32, role: output, label: R3.CTr-motor}
-- {id: 33, role: output, label: R3.FTi-motor, bias: 0.2575672049084362}
+- {id: 33, role: output, label: R3.FTi-motor, bias: 0.5507078193193061}
 - {id: 34, role: output, label: L1.TC-motor, bias: -0.5527797496618354}
-- {id: 35, role: output, label: L1.CTr-motor, bias: -0.40558383679752047}
-- {id: 36, role: output, label: L1.FTi-motor, bias: 0.4469104051340178}
+- {id: 35, role: output, label: L1.CTr-motor, bias: -0.72622858881065}
+- {id: 36, role: output, label: L1.FTi-motor, bias: 0.8841374653409382}
 - {id: 37, role: output, label: L2.TC-motor, bias: 0.8741909351827747}
 - {id: 38, role: output, label: L2.CTr-motor, bias: -0.9801047522834045}
-- {id: 39, role: output, label: L2.FTi-motor, bias: 1.010129798024796}
-- {id: 40, role: output, label: L3.TC-motor, bias: -0.4459422004357953}
+- {id: 39, role: output, label: L2.FTi-motor, bias: 1.0290502257785854}
+- {id: 40, role: output, label: L3.TC-motor, bias: -0.13298060886038715}
 - {id: 41, role: output, label: L3.CTr-motor}
-- {id: 42, role: output, label: L3.FTi-motor, bias: 0.2575672049084362}
-- {id: 43, role: hidden, label: R1.8, bias: 0.8991841321659387}
-- {id: 44, role: hidden, label: R1.11, bias: 0.36287072142436766}
-- {id: 45, role: hidden, label: R1.12}
+- {id: 42, role: output, label: L3.FTi-motor, bias: 0.5507078193193061}
+- {id: 43, role: hidden, label: R1.8, bias: 0.8897233267872087}
+- {id: 44, role: hidden, label: R1.11, bias: -0.13418554410901345}
+- {id: 45, role: hidden, label: R1.12, bias: 0.16665337641433373}
 - {id: 46, role: hidden, label: R1.iface-1, protected: true}
 - {id: 47, role: hidden, label: R1.iface-2, protected: true}
-- {id: 48, role: hidden, label: R2.8, bias: 0.8143294872614796}
-- {id: 49, role: hidden, label: R2.9, bias: -1.448428361821366}
-- {id: 50, role: hidden, label: R2.iface-1, protected: true}
-- {id: 51, role: hidden, label: R2.iface-2, protected: true}
-- {id: 52, role: hidden, label: R3.8, bias: -1.419347359023801}
-- {id: 53, role: hidden, label: R3.9, bias: 0.16191742429064312}
-- {id: 54, role: hidden, label: R3.10}
-- {id: 55, role: hidden, label: R3.11, bias: -0.6386830883337042}
-- {id: 56, role: hidden, label: R3.iface-1, protected: true}
-- {id: 57, role: hidden, label: R3.iface-2, protected: true}
-- {id: 58, role: hidden, label: R3.14}
-- {id: 59, role: hidden, label: L1.8, bias: 0.8991841321659387}
-- {id: 60, role: hidden, label: L1.11, bias: 0.36287072142436766}
-- {id: 61, role: hidden, label: L1.12}
-- {id: 62, role: hidden, label: L1.iface-1, protected: true}
-- {id: 63, role: hidden, label: L1.iface-2, protected: true}
-- {id: 64, role: hidden, label: L2.8, bias: 0.8143294872614796}
-- {id: 65, role: hidden, label: L2.9, bias: -1.448428361821366}
-- {id: 66, role: hidden, label: L2.iface-1, protected: true}
-- {id: 67, role: hidden, label: L2.iface-2, protected: true}
-- {id: 68, role: hidden, label: L3.8, bias: -1.419347359023801}
-- {id: 69, role: hidden, label: L3.9, bias: 0.16191742429064312}
-- {id: 70, role: hidden, label: L3.10}
-- {id: 71, role: hidden, label: L3.11, bias: -0.6386830883337042}
-- {id: 72, role: hidden, label: L3.iface-1, protected: true}
-- {id: 73, role: hidden, label: L3.iface-2, protected: true}
-- {id: 74, role: hidden, label: L3.14}
+- {id: 48, role: hidden, label: R2.8, bias: -0.033206140501670055}
+- {id: 49, role: hidden, label: R2.9, bias: -0.5660314220376234}
+- {id: 50, role: hidden, label: R2.10, bias: 0.6944668863503166}
+- {id: 51, role: hidden, label: R2.11, bias: -0.8168801465919264}
+- {id: 52, role: hidden, label: R2.iface-1, protected: true}
+- {id: 53, role: hidden, label: R2.iface-2, protected: true}
+- {id: 54, role: hidden, label: R3.8, bias: -1.419347359023801}
+- {id: 55, role: hidden, label: R3.9, bias: -0.22867819460640945}
+- {id: 56, role: hidden, label: R3.10, bias: 0.06493025162598196}
+- {id: 57, role: hidden, label: R3.11, bias: -0.15578517037836562}
+- {id: 58, role: hidden, label: R3.iface-1, protected: true}
+- {id: 59, role: hidden, label: R3.iface-2, protected: true}
+- {id: 60, role: hidden, label: L1.8, bias: 0.8897233267872087}
+- {id: 61, role: hidden, label: L1.11, bias: -0.13418554410901345}
+- {id: 62, role: hidden, label: L1.12, bias: 0.16665337641433373}
+- {id: 63, role: hidden, label: L1.iface-1, protected: true}
+- {id: 64, role: hidden, label: L1.iface-2, protected: true}
+- {id: 65, role: hidden, label: L2.8, bias: -0.033206140501670055}
+- {id: 66, role: hidden, label: L2.9, bias: -0.5660314220376234}
+- {id: 67, role: hidden, label: L2.10, bias: 0.6944668863503166}
+- {id: 68, role: hidden, label: L2.11, bias: -0.8168801465919264}
+- {id: 69, role: hidden, label: L2.iface-1, protected: true}
+- {id: 70, role: hidden, label: L2.iface-2, protected: true}
+- {id: 71, role: hidden, label: L3.8, bias: -1.419347359023801}
+- {id: 72, role: hidden, label: L3.9, bias: -0.22867819460640945}
+- {id: 73, role: hidden, label: L3.10, bias: 0.06493025162598196}
+- {id: 74, role: hidden, label: L3.11, bias: -0.15578517037836562}
+- {id: 75, role: hidden, label: L3.iface-1, protected: true}
+- {id: 76, role: hidden, label: L3.iface-2, protected: true}
 synapses:
-- {from: 4, to: 25, weight: -1.6907685720156451}
-- {from: 25, to: 25, weight: -0.11612535544818714}
-- {from: 26, to: 25, weight: -0.873289638092924}
-- {from: 43, to: 25, weight: 1.5173729572790355}
-- {from: 44, to: 25, weight: -0.37855876702724844}
-- {from: 45, to: 25, weight: -0.28350944175433856}
-- {from: 1, to: 26, weight: 0.9977032674683595}
-- {from: 2, to: 26, weight: -2.901983002568112}
-- {from: 3, to: 26, weight: 0.6915188269986218}
-- {from: 43, to: 26, weight: -1.9949857763815753}
-- {from: 2, to: 27, weight: -0.34172742412660434}
-- {from: 4, to: 27, weight: 1.5487430116855643}
-- {from: 25, to: 27, weight: 0.017382799926639533}
-- {from: 26, to: 27, weight: 1.414470686703979}
-- {from: 27, to: 27, weight: -0.11734929323373822}
-- {from: 43, to: 27, weight: -0.5540338929866712}
-- {from: 44, to: 27, weight: 0.9054110378129432}
-- {from: 46, to: 27, weight: 0.6976910271061574}
-- {from: 6, to: 28, weight: -4.838507665496702}
-- {from: 7, to: 28, weight: -2.2681879750464184}
-- {from: 8, to: 28, weight: -0.4707702958654506}
-- {from: 28, to: 28, weight: 1.4995286089204027}
-- {from: 30, to: 28, weight: 0.7246822373093758}
-- {from: 48, to: 28, weight: -2.610246543238475}
-- {from: 49, to: 28, weight: -0.14054587729425017}
-- {from: 5, to: 29, weight: 0.7153649334365841}
-- {from: 6, to: 29, weight: 2.503243861750961}
-- {from: 7, to: 29, weight: 0.33544235648933146}
-- {from: 28, to: 29, weight: 1.0836272983971489}
-- {from: 29, to: 29, weight: 1.5862139967939106}
-- {from: 48, to: 29, weight: 2.600023294409755}
-- {from: 49, to: 29, weight: -0.008448641229027484}
-- {from: 51, to: 29, weight: -0.323355502451783}
-- {from: 5, to: 30, weight: 1.9716072331510812}
-- {from: 8, to: 30, weight: 1.675948771865055}
-- {from: 28, to: 30, weight: 1.5661535168038392}
-- {from: 49, to: 30, weight: 0.08346926836565573}
-- {from: 10, to: 31, weight: -1.6855646488222944}
-- {from: 12, to: 31, weight: 1.1093711910776614}
-- {from: 31, to: 31, weight: 0.006889653817388597}
-- {from: 32, to: 31, weight: -2.3422842471520875}
-- {from: 55, to: 31, weight: 1.084140661902747}
-- {from: 58, to: 31, weight: -1.2564035171818362}
-- {from: 9, to: 32, weight: 2.4873075789306807}
-- {from: 10, to: 32, weight: -3.1155850194327166}
-- {from: 12, to: 32, weight: -1.3788374233246725}
-- {from: 32, to: 32, weight: 2.02175271593367}
-- {from: 53, to: 32, weight: -1.8219616231669336}
-- {from: 55, to: 32, weight: -0.9566406555700815}
-- {from: 58, to: 32, weight: 0.44269740184585593}
-- {from: 31, to: 33, weight: 1.9409100349700203}
-- {from: 32, to: 33, weight: 0.5314294467933289}
-- {from: 52, to: 33, weight: -2.2457846147811242}
-- {from: 53, to: 33, weight: 0.1963249431706512}
-- {from: 54, to: 33, weight: -1.2377614763821467}
-- {from: 58, to: 33, weight: -1.2033669541175445}
-- {from: 16, to: 34, weight: -1.6907685720156451}
-- {from: 34, to: 34, weight: -0.11612535544818714}
-- {from: 35, to: 34, weight: -0.873289638092924}
-- {from: 59, to: 34, weight: 1.5173729572790355}
-- {from: 60, to: 34, weight: -0.37855876702724844}
-- {from: 61, to: 34, weight: -0.28350944175433856}
-- {from: 13, to: 35, weight: 0.9977032674683595}
-- {from: 14, to: 35, weight: -2.901983002568112}
-- {from: 15, to: 35, weight: 0.6915188269986218}
-- {from: 59, to: 35, weight: -1.9949857763815753}
-- {from: 14, to: 36, weight: -0.34172742412660434}
-- {from: 16, to: 36, weight: 1.5487430116855643}
-- {from: 34, to: 36, weight: 0.017382799926639533}
-- {from: 35, to: 36, weight: 1.414470686703979}
-- {from: 36, to: 36, weight: -0.11734929323373822}
-- {from: 59, to: 36, weight: -0.5540338929866712}
-- {from: 60, to: 36, weight: 0.9054110378129432}
-- {from: 62, to: 36, weight: 0.6976910271061574}
-- {from: 18, to: 37, weight: -4.838507665496702}
-- {from: 19, to: 37, weight: -2.2681879750464184}
-- {from: 20, to: 37, weight: -0.4707702958654506}
-- {from: 37, to: 37, weight: 1.4995286089204027}
-- {from: 39, to: 37, weight: 0.7246822373093758}
-- {from: 64, to: 37, weight: -2.610246543238475}
-- {from: 65, to: 37, weight: -0.14054587729425017}
-- {from: 17, to: 38, weight: 0.7153649334365841}
-- {from: 18, to: 38, weight: 2.503243861750961}
-- {from: 19, to: 38, weight: 0.33544235648933146}
-- {from: 37, to: 38, weight: 1.0836272983971489}
-- {from: 38, to: 38, weight: 1.5862139967939106}
-- {from: 64, to: 38, weight: 2.600023294409755}
-- {from: 65, to: 38, weight: -0.008448641229027484}
-- {from: 67, to: 38, weight: -0.323355502451783}
-- {from: 17, to: 39, weight: 1.9716072331510812}
-- {from: 20, to: 39, weight: 1.675948771865055}
-- {from: 37, to: 39, weight: 1.5661535168038392}
-- {from: 65, to: 39, weight: 0.08346926836565573}
-- {from: 22, to: 40, weight: -1.6855646488222944}
-- {from: 24, to: 40, weight: 1.1093711910776614}
-- {from: 40, to: 40, weight: 0.006889653817388597}
-- {from: 41, to: 40, weight: -2.3422842471520875}
-- {from: 71, to: 40, weight: 1.084140661902747}
-- {from: 74, to: 40, weight: -1.2564035171818362}
-- {from: 21, to: 41, weight: 2.4873075789306807}
-- {from: 22, to: 41, weight: -3.1155850194327166}
-- {from: 24, to: 41, weight: -1.3788374233246725}
-- {from: 41, to: 41, weight: 2.02175271593367}
-- {from: 69, to: 41, weight: -1.8219616231669336}
-- {from: 71, to: 41, weight: -0.9566406555700815}
-- {from: 74, to: 41, weight: 0.44269740184585593}
-- {from: 40, to: 42, weight: 1.9409100349700203}
-- {from: 41, to: 42, weight: 0.5314294467933289}
-- {from: 68, to: 42, weight: -2.2457846147811242}
-- {from: 69, to: 42, weight: 0.1963249431706512}
-- {from: 70, to: 42, weight: -1.2377614763821467}
-- {from: 74, to: 42, weight: -1.2033669541175445}
-- {from: 1, to: 43, weight: 0.28496875211350764}
-- {from: 2, to: 43, weight: 1.5985357803905966}
-- {from: 3, to: 43, weight: -1.7360482457220083}
-- {from: 4, to: 43, weight: 0.47928052554299777}
-- {from: 25, to: 43, weight: -1.1500420890644238}
-- {from: 26, to: 43, weight: -0.4202449125497255}
-- {from: 27, to: 43, weight: 2.9568640626196823}
-- {from: 45, to: 43, weight: 0.17264792654952743}
-- {from: 1, to: 44, weight: -1.23474431052451}
-- {from: 2, to: 44, weight: 0.28021584011932255}
-- {from: 4, to: 44, weight: -0.22877095222791655}
-- {from: 25, to: 44, weight: 1.0329460092774776}
-- {from: 26, to: 44, weight: -0.034840598226126486}
-- {from: 43, to: 44, weight: -2.0691234343841196}
-- {from: 44, to: 44, weight: 0.25402526345543375}
-- {from: 45, to: 44, weight: 2.3505076078504494}
-- {from: 1, to: 45, weight: -1.3088145425489925}
-- {from: 2, to: 45, weight: -0.2272085449541551}
-- {from: 3, to: 45, weight: -1.786894892234316}
-- {from: 25, to: 45, weight: 0.12263024753059679}
-- {from: 26, to: 45, weight: 0.18675076048361608}
-- {from: 43, to: 45, weight: -1.040520772078071}
-- {from: 47, to: 45, weight: -0.13023373664086968}
-- {from: 7, to: 47, weight: -0.9677541742413305}
-- {from: 8, to: 47, weight: 0.9765422384051863}
-- {from: 7, to: 48, weight: -0.8378355583415575}
-- {from: 8, to: 48, weight: -2.4090918041861618}
-- {from: 28, to: 48, weight: 1.5015370237391106}
-- {from: 29, to: 48, weight: -0.7163922516207009}
-- {from: 30, to: 48, weight: 1.0128996842553974}
-- {from: 48, to: 48, weight: -1.6368109478178576}
-- {from: 49, to: 48, weight: -0.38717187374325635}
-- {from: 50, to: 48, weight: -1.1402136975805603}
-- {from: 5, to: 49, weight: -1.398556359942714}
-- {from: 6, to: 49, weight: 0.02110638471514692}
-- {from: 7, to: 49, weight: 1.9422707441000333}
-- {from: 8, to: 49, weight: -0.3572995121370306}
-- {from: 29, to: 49, weight: -2.7299810320348055}
-- {from: 30, to: 49, weight: -1.4616493912224764}
-- {from: 48, to: 49, weight: -2.517206183357656}
-- {from: 51, to: 49, weight: -0.3973752986342759}
-- {from: 1, to: 50, weight: -0.18465730622452894}
-- {from: 2, to: 50, weight: 0.46298377598680157}
-- {from: 4, to: 50, weight: 0.7821975100723382}
-- {from: 12, to: 50, weight: -1.3299514855871977}
-- {from: 4, to: 51, weight: -0.4312080446725378}
-- {from: 10, to: 51, weight: -1.8194955252834244}
-- {from: 12, to: 51, weight: 0.8448232580787174}
-- {from: 9, to: 52, weight: -0.2723723382979202}
-- {from: 10, to: 52, weight: -0.8099713745951629}
-- {from: 11, to: 52, weight: 3.5801983693963058}
-- {from: 12, to: 52, weight: -2.8771067420850933}
-- {from: 31, to: 52, weight: -2.1404095008289867}
-- {from: 32, to: 52, weight: 2.548254872054005}
-- {from: 33, to: 52, weight: 0.3416130285043668}
-- {from: 53, to: 52, weight: 0.8543242425504676}
-- {from: 54, to: 52, weight: 0.6354412709755364}
-- {from: 9, to: 53, weight: -0.7837051655982195}
-- {from: 10, to: 53, weight: 0.2994168233910754}
-- {from: 32, to: 53, weight: -0.7059552043939936}
-- {from: 54, to: 53, weight: -0.9288962132517865}
-- {from: 55, to: 53, weight: 0.7634631210783487}
-- {from: 56, to: 53, weight: -0.33618360653459417}
-- {from: 57, to: 53, weight: 0.7218604197928653}
-- {from: 9, to: 54, weight: 0.9058788150389512}
-- {from: 10, to: 54, weight: 0.341783890826143}
-- {from: 12, to: 54, weight: 0.8815192844228766}
-- {from: 31, to: 54, weight: 1.9244508224171397}
-- {from: 32, to: 54, weight: 0.5792639727285596}
-- {from: 33, to: 54, weight: -3.299105719708447}
-- {from: 52, to: 54, weight: -1.7452102242312737}
-- {from: 53, to: 54, weight: -1.462252042167566}
-- {from: 54, to: 54, weight: -0.9422825052472805}
-- {from: 56, to: 54, weight: 0.8238960228077571}
-- {from: 58, to: 54, weight: 0.05008344110894198}
-- {from: 10, to: 55, weight: 0.6654047532563483}
-- {from: 11, to: 55, weight: -2.5452901991423658}
-- {from: 32, to: 55, weight: -3.3556419779158393}
-- {from: 33, to: 55, weight: -2.5291299739950133}
-- {from: 54, to: 55, weight: -0.5444116202929321}
-- {from: 55, to: 55, weight: 2.056746229668086}
-- {from: 58, to: 55, weight: -0.10359895307924821}
-- {from: 8, to: 56, weight: 0.11847936518764898}
-- {from: 9, to: 58, weight: 0.5093019868522014}
-- {from: 11, to: 58, weight: -0.3742640289503367}
-- {from: 12, to: 58, weight: 0.15166172683647608}
-- {from: 31, to: 58, weight: 0.4954701487891475}
-- {from: 32, to: 58, weight: 1.1518386835751993}
-- {from: 33, to: 58, weight: 1.383625458299324}
-- {from: 52, to: 58, weight: -0.6200774125877171}
-- {from: 53, to: 58, weight: -0.7210106848003935}
-- {from: 54, to: 58, weight: 1.4131190955778028}
-- {from: 56, to: 58, weight: 0.31944478361148276}
-- {from: 57, to: 58, weight: -0.13835477680515218}
-- {from: 58, to: 58, weight: -1.8232021587726495}
-- {from: 13, to: 59, weight: 0.28496875211350764}
-- {from: 14, to: 59, weight: 1.5985357803905966}
-- {from: 15, to: 59, weight: -1.7360482457220083}
-- {from: 16, to: 59, weight: 0.47928052554299777}
-- {from: 34, to: 59, weight: -1.1500420890644238}
-- {from: 35, to: 59, weight: -0.4202449125497255}
-- {from: 36, to: 59, weight: 2.9568640626196823}
-- {from: 61, to: 59, weight: 0.17264792654952743}
-- {from: 13, to: 60, weight: -1.23474431052451}
-- {from: 14, to: 60, weight: 0.28021584011932255}
-- {from: 16, to: 60, weight: -0.22877095222791655}
-- {from: 34, to: 60, weight: 1.0329460092774776}
-- {from: 35, to: 60, weight: -0.034840598226126486}
-- {from: 59, to: 60, weight: -2.0691234343841196}
-- {from: 60, to: 60, weight: 0.25402526345543375}
-- {from: 61, to: 60, weight: 2.3505076078504494}
-- {from: 13, to: 61, weight: -1.3088145425489925}
-- {from: 14, to: 61, weight: -0.2272085449541551}
-- {from: 15, to: 61, weight: -1.786894892234316}
-- {from: 34, to: 61, weight: 0.12263024753059679}
-- {from: 35, to: 61, weight: 0.18675076048361608}
-- {from: 59, to: 61, weight: -1.040520772078071}
-- {from: 63, to: 61, weight: -0.13023373664086968}
-- {from: 20, to: 62, weight: -0.7577480755218016}
-- {from: 20, to: 63, weight: 1.3878945543306649}
-- {from: 19, to: 64, weight: -0.8378355583415575}
-- {from: 20, to: 64, weight: -2.4090918041861618}
-- {from: 37, to: 64, weight: 1.5015370237391106}
-- {from: 38, to: 64, weight: -0.7163922516207009}
-- {from: 39, to: 64, weight: 1.0128996842553974}
-- {from: 64, to: 64, weight: -1.6368109478178576}
-- {from: 65, to: 64, weight: -0.38717187374325635}
-- {from: 66, to: 64, weight: -1.1402136975805603}
-- {from: 17, to: 65, weight: -1.398556359942714}
-- {from: 18, to: 65, weight: 0.02110638471514692}
-- {from: 19, to: 65, weight: 1.9422707441000333}
-- {from: 20, to: 65, weight: -0.3572995121370306}
-- {from: 38, to: 65, weight: -2.7299810320348055}
-- {from: 39, to: 65, weight: -1.4616493912224764}
-- {from: 64, to: 65, weight: -2.517206183357656}
-- {from: 67, to: 65, weight: -0.3973752986342759}
-- {from: 13, to: 66, weight: -2.6518436954578952}
-- {from: 16, to: 66, weight: 0.20180481572623443}
-- {from: 21, to: 66, weight: 1.2346916527371694}
-- {from: 22, to: 66, weight: -2.0308201598301934}
-- {from: 13, to: 67, weight: 1.9171563193058185}
-- {from: 21, to: 67, weight: 1.3829675034701774}
-- {from: 22, to: 67, weight: -0.5248270292859236}
-- {from: 24, to: 67, weight: 0.7057031992040291}
-- {from: 21, to: 68, weight: -0.2723723382979202}
-- {from: 22, to: 68, weight: -0.8099713745951629}
-- {from: 23, to: 68, weight: 3.5801983693963058}
-- {from: 24, to: 68, weight: -2.8771067420850933}
-- {from: 40, to: 68, weight: -2.1404095008289867}
-- {from: 41, to: 68, weight: 2.548254872054005}
-- {from: 42, to: 68, weight: 0.3416130285043668}
-- {from: 69, to: 68, weight: 0.8543242425504676}
-- {from: 70, to: 68, weight: 0.6354412709755364}
-- {from: 21, to: 69, weight: -0.7837051655982195}
-- {from: 22, to: 69, weight: 0.2994168233910754}
-- {from: 41, to: 69, weight: -0.7059552043939936}
-- {from: 70, to: 69, weight: -0.9288962132517865}
-- {from: 71, to: 69, weight: 0.7634631210783487}
-- {from: 72, to: 69, weight: -0.33618360653459417}
-- {from: 73, to: 69, weight: 0.7218604197928653}
-- {from: 21, to: 70, weight: 0.9058788150389512}
-- {from: 22, to: 70, weight: 0.341783890826143}
-- {from: 24, to: 70, weight: 0.8815192844228766}
-- {from: 40, to: 70, weight: 1.9244508224171397}
-- {from: 41, to: 70, weight: 0.5792639727285596}
-- {from: 42, to: 70, weight: -3.299105719708447}
-- {from: 68, to: 70, weight: -1.7452102242312737}
-- {from: 69, to: 70, weight: -1.462252042167566}
-- {from: 70, to: 70, weight: -0.9422825052472805}
-- {from: 72, to: 70, weight: 0.8238960228077571}
-- {from: 74, to: 70, weight: 0.05008344110894198}
-- {from: 22, to: 71, weight: 0.6654047532563483}
-- {from: 23, to: 71, weight: -2.5452901991423658}
-- {from: 41, to: 71, weight: -3.3556419779158393}
-- {from: 42, to: 71, weight: -2.5291299739950133}
-- {from: 70, to: 71, weight: -0.5444116202929321}
-- {from: 71, to: 71, weight: 2.056746229668086}
-- {from: 74, to: 71, weight: -0.10359895307924821}
-- {from: 19, to: 72, weight: -0.5412912601128979}
-- {from: 20, to: 72, weight: 0.7474135096905364}
-- {from: 18, to: 73, weight: 2.117285218057318}
-- {from: 21, to: 74, weight: 0.5093019868522014}
-- {from: 23, to: 74, weight: -0.3742640289503367}
-- {from: 24, to: 74, weight: 0.15166172683647608}
-- {from: 40, to: 74, weight: 0.4954701487891475}
-- {from: 41, to: 74, weight: 1.1518386835751993}
-- {from: 42, to: 74, weight: 1.383625458299324}
-- {from: 68, to: 74, weight: -0.6200774125877171}
-- {from: 69, to: 74, weight: -0.7210106848003935}
-- {from: 70, to: 74, weight: 1.4131190955778028}
-- {from: 72, to: 74, weight: 0.31944478361148276}
-- {from: 73, to: 74, weight: -0.13835477680515218}
-- {from: 74, to: 74, weight: -1.8232021587726495}
+- {from: 1, to: 25, weight: -0.12198854002532095}
+- {from: 2, to: 25, weight: 2.244921260191001}
+- {from: 3, to: 25, weight: -0.36118207586067913}
+- {from: 25, to: 25, weight: 0.4133072822907712}
+- {from: 26, to: 25, weight: 0.522095288286935}
+- {from: 27, to: 25, weight: 0.6479341541917496}
+- {from: 43, to: 25, weight: 0.8011294156028175}
+- {from: 44, to: 25, weight: -1.4000777886883213}
+- {from: 45, to: 25, weight: -0.24666417254670808}
+- {from: 46, to: 25, weight: 1.973424643574088}
+- {from: 47, to: 25, weight: -0.4778407097296005}
+- {from: 1, to: 26, weight: -1.4885904811263928}
+- {from: 2, to: 26, weight: -1.3128448042357195}
+- {from: 3, to: 26, weight: 1.6360560262472457}
+- {from: 4, to: 26, weight: 0.18843774630203447}
+- {from: 27, to: 26, weight: -0.15494074453726434}
+- {from: 43, to: 26, weight: -1.8223809179666568}
+- {from: 45, to: 26, weight: 0.620366499915707}
+- {from: 46, to: 26, weight: 0.27918415003582364}
+- {from: 47, to: 26, weight: 0.8239802620383305}
+- {from: 1, to: 27, weight: 0.9417247885900446}
+- {from: 3, to: 27, weight: -3.126167712175006}
+- {from: 26, to: 27, weight: 0.5950244643199131}
+- {from: 27, to: 27, weight: -0.04595788275027968}
+- {from: 43, to: 27, weight: -0.7343220365694082}
+- {from: 44, to: 27, weight: -0.8361855754213995}
+- {from: 47, to: 27, weight: 0.22483209194556575}
+- {from: 6, to: 28, weight: -4.0065494219337}
+- {from: 7, to: 28, weight: -3.081882463298523}
+- {from: 28, to: 28, weight: 1.6742478761697992}
+- {from: 48, to: 28, weight: -2.7112712943482657}
+- {from: 49, to: 28, weight: -1.0583071291503652}
+- {from: 51, to: 28, weight: -0.2475287142450105}
+- {from: 53, to: 28, weight: 0.0}
+- {from: 5, to: 29, weight: 1.1564775887762127}
+- {from: 6, to: 29, weight: 2.0025512513040007}
+- {from: 7, to: 29, weight: 0.46237231520135047}
+- {from: 8, to: 29, weight: -1.7801428232400363}
+- {from: 28, to: 29, weight: 1.8288233790700306}
+- {from: 29, to: 29, weight: 0.9827997598394576}
+- {from: 48, to: 29, weight: 2.580223212515892}
+- {from: 53, to: 29, weight: 0.041635431243267636}
+- {from: 5, to: 30, weight: 1.5784521430795109}
+- {from: 8, to: 30, weight: 2.4950198435235986}
+- {from: 28, to: 30, weight: 1.779418233177544}
+- {from: 29, to: 30, weight: -0.03393580224500868}
+- {from: 48, to: 30, weight: -2.3348914067531354}
+- {from: 50, to: 30, weight: -2.306849255011472}
+- {from: 52, to: 30, weight: 0.0}
+- {from: 53, to: 30, weight: 1.3153773149894608}
+- {from: 10, to: 31, weight: -1.9555977668541453}
+- {from: 12, to: 31, weight: 0.07958873009916823}
+- {from: 31, to: 31, weight: -0.5841606474274224}
+- {from: 32, to: 31, weight: -2.1536815414693713}
+- {from: 54, to: 31, weight: -3.1942585971365}
+- {from: 55, to: 31, weight: -1.2868540342148662}
+- {from: 57, to: 31, weight: 3.0111410776387144}
+- {from: 58, to: 31, weight: -0.10374206846743665}
+- {from: 59, to: 31, weight: -1.7936125448037301}
+- {from: 9, to: 32, weight: 0.864579020086664}
+- {from: 10, to: 32, weight: -3.5030443608736626}
+- {from: 11, to: 32, weight: 0.9013233216679777}
+- {from: 12, to: 32, weight: -2.933779450554856}
+- {from: 32, to: 32, weight: 2.4158849514543173}
+- {from: 54, to: 32, weight: 0.582104708513814}
+- {from: 55, to: 32, weight: 2.0632223945784727}
+- {from: 56, to: 32, weight: -0.29238386099948377}
+- {from: 57, to: 32, weight: 2.0393196226761248}
+- {from: 58, to: 32, weight: 0.8288177675532777}
+- {from: 59, to: 32, weight: 0.08979796905154314}
+- {from: 9, to: 33, weight: 0.8654325338020871}
+- {from: 10, to: 33, weight: -3.2381931539997395}
+- {from: 12, to: 33, weight: 3.5991292493136426}
+- {from: 33, to: 33, weight: 1.0130968118238082}
+- {from: 54, to: 33, weight: -2.6063400867068376}
+- {from: 56, to: 33, weight: -1.2377614763821467}
+- {from: 57, to: 33, weight: -0.31541927280581306}
+- {from: 58, to: 33, weight: -0.6768200132505094}
+- {from: 59, to: 33, weight: 0.11329798990989154}
+- {from: 13, to: 34, weight: -0.12198854002532095}
+- {from: 14, to: 34, weight: 2.244921260191001}
+- {from: 15, to: 34, weight: -0.36118207586067913}
+- {from: 34, to: 34, weight: 0.4133072822907712}
+- {from: 35, to: 34, weight: 0.522095288286935}
+- {from: 36, to: 34, weight: 0.6479341541917496}
+- {from: 60, to: 34, weight: 0.8011294156028175}
+- {from: 61, to: 34, weight: -1.4000777886883213}
+- {from: 62, to: 34, weight: -0.24666417254670808}
+- {from: 63, to: 34, weight: 1.973424643574088}
+- {from: 64, to: 34, weight: -0.4778407097296005}
+- {from: 13, to: 35, weight: -1.4885904811263928}
+- {from: 14, to: 35, weight: -1.3128448042357195}
+- {from: 15, to: 35, weight: 1.6360560262472457}
+- {from: 16, to: 35, weight: 0.18843774630203447}
+- {from: 36, to: 35, weight: -0.15494074453726434}
+- {from: 60, to: 35, weight: -1.8223809179666568}
+- {from: 62, to: 35, weight: 0.620366499915707}
+- {from: 63, to: 35, weight: 0.27918415003582364}
+- {from: 64, to: 35, weight: 0.8239802620383305}
+- {from: 13, to: 36, weight: 0.9417247885900446}
+- {from: 15, to: 36, weight: -3.126167712175006}
+- {from: 35, to: 36, weight: 0.5950244643199131}
+- {from: 36, to: 36, weight: -0.04595788275027968}
+- {from: 60, to: 36, weight: -0.7343220365694082}
+- {from: 61, to: 36, weight: -0.8361855754213995}
+- {from: 64, to: 36, weight: 0.22483209194556575}
+- {from: 18, to: 37, weight: -4.0065494219337}
+- {from: 19, to: 37, weight: -3.081882463298523}
+- {from: 37, to: 37, weight: 1.6742478761697992}
+- {from: 65, to: 37, weight: -2.7112712943482657}
+- {from: 66, to: 37, weight: -1.0583071291503652}
+- {from: 68, to: 37, weight: -0.2475287142450105}
+- {from: 70, to: 37, weight: 0.0}
+- {from: 17, to: 38, weight: 1.1564775887762127}
+- {from: 18, to: 38, weight: 2.0025512513040007}
+- {from: 19, to: 38, weight: 0.46237231520135047}
+- {from: 20, to: 38, weight: -1.7801428232400363}
+- {from: 37, to: 38, weight: 1.8288233790700306}
+- {from: 38, to: 38, weight: 0.9827997598394576}
+- {from: 65, to: 38, weight: 2.580223212515892}
+- {from: 70, to: 38, weight: 0.041635431243267636}
+- {from: 17, to: 39, weight: 1.5784521430795109}
+- {from: 20, to: 39, weight: 2.4950198435235986}
+- {from: 37, to: 39, weight: 1.779418233177544}
+- {from: 38, to: 39, weight: -0.03393580224500868}
+- {from: 65, to: 39, weight: -2.3348914067531354}
+- {from: 67, to: 39, weight: -2.306849255011472}
+- {from: 69, to: 39, weight: 0.0}
+- {from: 70, to: 39, weight: 1.3153773149894608}
+- {from: 22, to: 40, weight: -1.9555977668541453}
+- {from: 24, to: 40, weight: 0.07958873009916823}
+- {from: 40, to: 40, weight: -0.5841606474274224}
+- {from: 41, to: 40, weight: -2.1536815414693713}
+- {from: 71, to: 40, weight: -3.1942585971365}
+- {from: 72, to: 40, weight: -1.2868540342148662}
+- {from: 74, to: 40, weight: 3.0111410776387144}
+- {from: 75, to: 40, weight: -0.10374206846743665}
+- {from: 76, to: 40, weight: -1.7936125448037301}
+- {from: 21, to: 41, weight: 0.864579020086664}
+- {from: 22, to: 41, weight: -3.5030443608736626}
+- {from: 23, to: 41, weight: 0.9013233216679777}
+- {from: 24, to: 41, weight: -2.933779450554856}
+- {from: 41, to: 41, weight: 2.4158849514543173}
+- {from: 71, to: 41, weight: 0.582104708513814}
+- {from: 72, to: 41, weight: 2.0632223945784727}
+- {from: 73, to: 41, weight: -0.29238386099948377}
+- {from: 74, to: 41, weight: 2.0393196226761248}
+- {from: 75, to: 41, weight: 0.8288177675532777}
+- {from: 76, to: 41, weight: 0.08979796905154314}
+- {from: 21, to: 42, weight: 0.8654325338020871}
+- {from: 22, to: 42, weight: -3.2381931539997395}
+- {from: 24, to: 42, weight: 3.5991292493136426}
+- {from: 42, to: 42, weight: 1.0130968118238082}
+- {from: 71, to: 42, weight: -2.6063400867068376}
+- {from: 73, to: 42, weight: -1.2377614763821467}
+- {from: 74, to: 42, weight: -0.31541927280581306}
+- {from: 75, to: 42, weight: -0.6768200132505094}
+- {from: 76, to: 42, weight: 0.11329798990989154}
+- {from: 1, to: 43, weight: -1.2542789497098077}
+- {from: 4, to: 43, weight: 0.8124795198228145}
+- {from: 25, to: 43, weight: 0.36033291128973566}
+- {from: 26, to: 43, weight: 0.001123872160129935}
+- {from: 27, to: 43, weight: 2.99552288197291}
+- {from: 43, to: 43, weight: 0.12466909614425364}
+- {from: 44, to: 43, weight: -2.720326952561465}
+- {from: 45, to: 43, weight: 0.27394519429023645}
+- {from: 47, to: 43, weight: -0.015509116102093046}
+- {from: 2, to: 44, weight: 2.3087469060816237}
+- {from: 3, to: 44, weight: -2.329954218348936}
+- {from: 4, to: 44, weight: -0.95932255794433}
+- {from: 25, to: 44, weight: 2.1784681755015347}
+- {from: 26, to: 44, weight: 1.2909915631128286}
+- {from: 27, to: 44, weight: 0.3477200125370111}
+- {from: 43, to: 44, weight: -2.7095527924104856}
+- {from: 44, to: 44, weight: -1.8839657729752117}
+- {from: 45, to: 44, weight: 3.1016005749491513}
+- {from: 46, to: 44, weight: -0.6283317111496352}
+- {from: 47, to: 44, weight: -1.0192020737901084}
+- {from: 1, to: 45, weight: -0.9558819206866519}
+- {from: 2, to: 45, weight: -1.4712020343929764}
+- {from: 3, to: 45, weight: -3.0294149040088865}
+- {from: 4, to: 45, weight: -0.9595769196229587}
+- {from: 25, to: 45, weight: 0.12465358640315438}
+- {from: 26, to: 45, weight: 0.753193331523125}
+- {from: 27, to: 45, weight: 3.19612209018491}
+- {from: 43, to: 45, weight: -0.5783381619518126}
+- {from: 45, to: 45, weight: 1.0676386419886823}
+- {from: 46, to: 45, weight: -0.6600732400998279}
+- {from: 47, to: 45, weight: -0.2913621154997408}
+- {from: 6, to: 46, weight: -0.07122645417218104}
+- {from: 8, to: 46, weight: -0.9996319481624486}
+- {from: 9, to: 46, weight: -0.38568898108937644}
+- {from: 11, to: 46, weight: -0.3981760027175099}
+- {from: 13, to: 46, weight: 0.6568440092464083}
+- {from: 15, to: 46, weight: 2.271240347993722}
+- {from: 17, to: 46, weight: 0.5774152553915018}
+- {from: 21, to: 46, weight: 0.11394594968034372}
+- {from: 22, to: 46, weight: -2.2966467157122867}
+- {from: 23, to: 46, weight: -0.38118999863991315}
+- {from: 5, to: 47, weight: -1.042441916679578}
+- {from: 6, to: 47, weight: -2.1446600521307704}
+- {from: 8, to: 47, weight: 1.6170327646503422}
+- {from: 10, to: 47, weight: -0.4031180639299891}
+- {from: 11, to: 47, weight: -0.02481233361061975}
+- {from: 12, to: 47, weight: 0.10749806321692013}
+- {from: 14, to: 47, weight: 0.8687259557291058}
+- {from: 16, to: 47, weight: -0.3377045285029923}
+- {from: 17, to: 47, weight: -1.4702521749060404}
+- {from: 18, to: 47, weight: -0.30131161288332553}
+- {from: 20, to: 47, weight: -0.8535204302679913}
+- {from: 21, to: 47, weight: 0.7179982677910559}
+- {from: 23, to: 47, weight: 1.048942840464522}
+- {from: 24, to: 47, weight: -0.06678100247016497}
+- {from: 5, to: 48, weight: 2.638068148537738}
+- {from: 6, to: 48, weight: 3.0799351306438334}
+- {from: 7, to: 48, weight: -1.5594385102070836}
+- {from: 8, to: 48, weight: 1.0319542077112538}
+- {from: 28, to: 48, weight: 3.212544218172188}
+- {from: 29, to: 48, weight: -0.6431516150046044}
+- {from: 30, to: 48, weight: 0.3355083776733113}
+- {from: 49, to: 48, weight: 2.4661039761567225}
+- {from: 50, to: 48, weight: -0.4141010464133756}
+- {from: 51, to: 48, weight: 0.12928407499601227}
+- {from: 52, to: 48, weight: -1.3915164848381072}
+- {from: 53, to: 48, weight: 0.30487500210708457}
+- {from: 5, to: 49, weight: -0.3620695402861004}
+- {from: 6, to: 49, weight: -1.1020410861276764}
+- {from: 7, to: 49, weight: 1.1018523050657456}
+- {from: 8, to: 49, weight: -1.4625783549869855}
+- {from: 28, to: 49, weight: 2.300224903106329}
+- {from: 29, to: 49, weight: -1.471248225720923}
+- {from: 30, to: 49, weight: -3.6459900255499242}
+- {from: 48, to: 49, weight: -3.01335067268446}
+- {from: 50, to: 49, weight: 1.7404031282966475}
+- {from: 51, to: 49, weight: 1.2210677283762985}
+- {from: 52, to: 49, weight: -0.48516979183999626}
+- {from: 53, to: 49, weight: -0.833551022337713}
+- {from: 5, to: 50, weight: -4.402731582472921}
+- {from: 6, to: 50, weight: 1.7276954340208237}
+- {from: 7, to: 50, weight: 2.686214170463743}
+- {from: 28, to: 50, weight: 1.389590626104521}
+- {from: 29, to: 50, weight: -2.3865166031654685}
+- {from: 30, to: 50, weight: 0.6614085294714938}
+- {from: 48, to: 50, weight: -3.3637851997834427}
+- {from: 51, to: 50, weight: -1.2668569194715942}
+- {from: 52, to: 50, weight: -1.4472646011272143}
+- {from: 53, to: 50, weight: 0.08322422409150737}
+- {from: 7, to: 51, weight: 0.7052628349707721}
+- {from: 28, to: 51, weight: 2.863136914911035}
+- {from: 29, to: 51, weight: -0.5338516748531424}
+- {from: 48, to: 51, weight: 4.134575511964504}
+- {from: 49, to: 51, weight: -2.2126445512418367}
+- {from: 50, to: 51, weight: -1.574225227679626}
+- {from: 51, to: 51, weight: 2.554085659078213}
+- {from: 52, to: 51, weight: 0.7632394068838324}
+- {from: 2, to: 52, weight: 0.46120576573903566}
+- {from: 3, to: 52, weight: 1.3542432406840295}
+- {from: 4, to: 52, weight: 1.6421558678340857}
+- {from: 10, to: 52, weight: -1.2804413137274768}
+- {from: 12, to: 52, weight: 2.0995792830400215}
+- {from: 13, to: 52, weight: -1.3626851909629678}
+- {from: 15, to: 52, weight: -0.30282881174393067}
+- {from: 18, to: 52, weight: 1.144858739470433}
+- {from: 19, to: 52, weight: -1.4279307062579907}
+- {from: 20, to: 52, weight: 1.1867941747719986}
+- {from: 2, to: 53, weight: 2.322607310369583}
+- {from: 4, to: 53, weight: 0.395384011910754}
+- {from: 9, to: 53, weight: 0.7526456833552869}
+- {from: 11, to: 53, weight: -0.13994343023054556}
+- {from: 12, to: 53, weight: -0.003353516201843487}
+- {from: 13, to: 53, weight: 0.4474775516439109}
+- {from: 14, to: 53, weight: 0.6374041526274458}
+- {from: 15, to: 53, weight: 0.63596057914764}
+- {from: 17, to: 53, weight: -0.03607684205583504}
+- {from: 18, to: 53, weight: 0.06873455355714181}
+- {from: 19, to: 53, weight: 0.10750096126104625}
+- {from: 9, to: 54, weight: -0.4683473974246162}
+- {from: 10, to: 54, weight: 1.774252469265844}
+- {from: 11, to: 54, weight: 4.410995730329979}
+- {from: 32, to: 54, weight: 3.018968722898226}
+- {from: 33, to: 54, weight: 1.5348424236459421}
+- {from: 55, to: 54, weight: 2.3486204654842426}
+- {from: 56, to: 54, weight: 1.2322298448273274}
+- {from: 57, to: 54, weight: 1.1932573920789604}
+- {from: 58, to: 54, weight: 1.208533933048536}
+- {from: 59, to: 54, weight: -0.3266174976685172}
+- {from: 9, to: 55, weight: -1.4958801905412282}
+- {from: 11, to: 55, weight: -2.292071392213787}
+- {from: 12, to: 55, weight: 1.0757356546545964}
+- {from: 32, to: 55, weight: -2.4979500931778382}
+- {from: 54, to: 55, weight: -1.6664972476103053}
+- {from: 56, to: 55, weight: -0.35165700358297575}
+- {from: 57, to: 55, weight: 0.5865759292226621}
+- {from: 58, to: 55, weight: 0.18703743334986875}
+- {from: 59, to: 55, weight: 0.3682083722552019}
+- {from: 10, to: 56, weight: -1.4865138086902152}
+- {from: 12, to: 56, weight: 0.9092792040659954}
+- {from: 32, to: 56, weight: 0.28273205124132267}
+- {from: 33, to: 56, weight: -4.598848418618113}
+- {from: 55, to: 56, weight: 1.3812152636165125}
+- {from: 58, to: 56, weight: -0.26213683523830605}
+- {from: 9, to: 57, weight: -1.5397211740404995}
+- {from: 10, to: 57, weight: 0.291114848351949}
+- {from: 11, to: 57, weight: -1.4352615692024817}
+- {from: 12, to: 57, weight: -0.056397217400616984}
+- {from: 32, to: 57, weight: -4.174576684445079}
+- {from: 33, to: 57, weight: -0.6562659907967647}
+- {from: 54, to: 57, weight: 0.4579273968067289}
+- {from: 55, to: 57, weight: -0.11497138062038058}
+- {from: 56, to: 57, weight: -0.48898056041583954}
+- {from: 57, to: 57, weight: 2.4962444811591107}
+- {from: 58, to: 57, weight: -0.4236791100887142}
+- {from: 59, to: 57, weight: -0.4984215443187834}
+- {from: 3, to: 58, weight: 0.13643328831441492}
+- {from: 4, to: 58, weight: -0.2564219706769456}
+- {from: 5, to: 58, weight: -1.5866453137408247}
+- {from: 6, to: 58, weight: -1.030188276715816}
+- {from: 7, to: 58, weight: -0.8884061493776496}
+- {from: 8, to: 58, weight: 0.8973296549053356}
+- {from: 18, to: 58, weight: 1.2622461547645885}
+- {from: 19, to: 58, weight: 0.7712656625112854}
+- {from: 20, to: 58, weight: 1.4573392564267724}
+- {from: 21, to: 58, weight: 1.6846233130021924}
+- {from: 22, to: 58, weight: -0.6741135931156397}
+- {from: 23, to: 58, weight: 0.8842231860574749}
+- {from: 3, to: 59, weight: -0.6124639062846975}
+- {from: 5, to: 59, weight: 0.20541392220083873}
+- {from: 17, to: 59, weight: 1.3080541809775401}
+- {from: 18, to: 59, weight: -0.4906170941302463}
+- {from: 19, to: 59, weight: -1.8299848639414409}
+- {from: 21, to: 59, weight: -0.29952361710969055}
+- {from: 24, to: 59, weight: -1.1136549111017988}
+- {from: 13, to: 60, weight: -1.2542789497098077}
+- {from: 16, to: 60, weight: 0.8124795198228145}
+- {from: 34, to: 60, weight: 0.36033291128973566}
+- {from: 35, to: 60, weight: 0.001123872160129935}
+- {from: 36, to: 60, weight: 2.99552288197291}
+- {from: 60, to: 60, weight: 0.12466909614425364}
+- {from: 61, to: 60, weight: -2.720326952561465}
+- {from: 62, to: 60, weight: 0.27394519429023645}
+- {from: 64, to: 60, weight: -0.015509116102093046}
+- {from: 14, to: 61, weight: 2.3087469060816237}
+- {from: 15, to: 61, weight: -2.329954218348936}
+- {from: 16, to: 61, weight: -0.95932255794433}
+- {from: 34, to: 61, weight: 2.1784681755015347}
+- {from: 35, to: 61, weight: 1.2909915631128286}
+- {from: 36, to: 61, weight: 0.3477200125370111}
+- {from: 60, to: 61, weight: -2.7095527924104856}
+- {from: 61, to: 61, weight: -1.8839657729752117}
+- {from: 62, to: 61, weight: 3.1016005749491513}
+- {from: 63, to: 61, weight: -0.6283317111496352}
+- {from: 64, to: 61, weight: -1.0192020737901084}
+- {from: 13, to: 62, weight: -0.9558819206866519}
+- {from: 14, to: 62, weight: -1.4712020343929764}
+- {from: 15, to: 62, weight: -3.0294149040088865}
+- {from: 16, to: 62, weight: -0.9595769196229587}
+- {from: 34, to: 62, weight: 0.12465358640315438}
+- {from: 35, to: 62, weight: 0.753193331523125}
+- {from: 36, to: 62, weight: 3.19612209018491}
+- {from: 60, to: 62, weight: -0.5783381619518126}
+- {from: 62, to: 62, weight: 1.0676386419886823}
+- {from: 63, to: 62, weight: -0.6600732400998279}
+- {from: 64, to: 62, weight: -0.2913621154997408}
+- {from: 1, to: 63, weight: -1.4196879728854936}
+- {from: 4, to: 63, weight: -1.8974435108615921}
+- {from: 9, to: 63, weight: -0.3795066333223863}
+- {from: 10, to: 63, weight: 0.04676390804674778}
+- {from: 11, to: 63, weight: -0.13019083514598295}
+- {from: 12, to: 63, weight: 1.3296858065145263}
+- {from: 18, to: 63, weight: 1.342578662031733}
+- {from: 23, to: 63, weight: 0.39021540648363856}
+- {from: 1, to: 64, weight: 1.5493352086595233}
+- {from: 3, to: 64, weight: 0.5063705667533571}
+- {from: 4, to: 64, weight: 4.471121834726363}
+- {from: 5, to: 64, weight: 2.539418470087912}
+- {from: 9, to: 64, weight: -0.9211851541114857}
+- {from: 10, to: 64, weight: -0.7939048999704855}
+- {from: 18, to: 64, weight: 1.5769981521274128}
+- {from: 19, to: 64, weight: 1.3560622767328783}
+- {from: 20, to: 64, weight: 0.8432409205915253}
+- {from: 21, to: 64, weight: 0.8658287233777787}
+- {from: 17, to: 65, weight: 2.638068148537738}
+- {from: 18, to: 65, weight: 3.0799351306438334}
+- {from: 19, to: 65, weight: -1.5594385102070836}
+- {from: 20, to: 65, weight: 1.0319542077112538}
+- {from: 37, to: 65, weight: 3.212544218172188}
+- {from: 38, to: 65, weight: -0.6431516150046044}
+- {from: 39, to: 65, weight: 0.3355083776733113}
+- {from: 66, to: 65, weight: 2.4661039761567225}
+- {from: 67, to: 65, weight: -0.4141010464133756}
+- {from: 68, to: 65, weight: 0.12928407499601227}
+- {from: 69, to: 65, weight: -1.3915164848381072}
+- {from: 70, to: 65, weight: 0.30487500210708457}
+- {from: 17, to: 66, weight: -0.3620695402861004}
+- {from: 18, to: 66, weight: -1.1020410861276764}
+- {from: 19, to: 66, weight: 1.1018523050657456}
+- {from: 20, to: 66, weight: -1.4625783549869855}
+- {from: 37, to: 66, weight: 2.300224903106329}
+- {from: 38, to: 66, weight: -1.471248225720923}
+- {from: 39, to: 66, weight: -3.6459900255499242}
+- {from: 65, to: 66, weight: -3.01335067268446}
+- {from: 67, to: 66, weight: 1.7404031282966475}
+- {from: 68, to: 66, weight: 1.2210677283762985}
+- {from: 69, to: 66, weight: -0.48516979183999626}
+- {from: 70, to: 66, weight: -0.833551022337713}
+- {from: 17, to: 67, weight: -4.402731582472921}
+- {from: 18, to: 67, weight: 1.7276954340208237}
+- {from: 19, to: 67, weight: 2.686214170463743}
+- {from: 37, to: 67, weight: 1.389590626104521}
+- {from: 38, to: 67, weight: -2.3865166031654685}
+- {from: 39, to: 67, weight: 0.6614085294714938}
+- {from: 65, to: 67, weight: -3.3637851997834427}
+- {from: 68, to: 67, weight: -1.2668569194715942}
+- {from: 69, to: 67, weight: -1.4472646011272143}
+- {from: 70, to: 67, weight: 0.08322422409150737}
+- {from: 19, to: 68, weight: 0.7052628349707721}
+- {from: 37, to: 68, weight: 2.863136914911035}
+- {from: 38, to: 68, weight: -0.5338516748531424}
+- {from: 65, to: 68, weight: 4.134575511964504}
+- {from: 66, to: 68, weight: -2.2126445512418367}
+- {from: 67, to: 68, weight: -1.574225227679626}
+- {from: 68, to: 68, weight: 2.554085659078213}
+- {from: 69, to: 68, weight: 0.7632394068838324}
+- {from: 2, to: 69, weight: -1.377382350118065}
+- {from: 3, to: 69, weight: -1.119138961683399}
+- {from: 5, to: 69, weight: 0.46679006972710496}
+- {from: 6, to: 69, weight: 0.47016906397772285}
+- {from: 7, to: 69, weight: 2.2145284592636987}
+- {from: 8, to: 69, weight: 0.4608941989305142}
+- {from: 16, to: 69, weight: 0.07760549597157204}
+- {from: 24, to: 69, weight: -1.1613066006589796}
+- {from: 1, to: 70, weight: 0.52264205114435}
+- {from: 3, to: 70, weight: -1.0537566471865631}
+- {from: 4, to: 70, weight: -0.8141095664182303}
+- {from: 6, to: 70, weight: 1.6635490991929025}
+- {from: 7, to: 70, weight: 0.9439379902666886}
+- {from: 8, to: 70, weight: 0.22980443232184328}
+- {from: 10, to: 70, weight: -0.5246572202142635}
+- {from: 12, to: 70, weight: -0.7480530894128867}
+- {from: 13, to: 70, weight: -0.2602799898105707}
+- {from: 16, to: 70, weight: 0.36059738959046095}
+- {from: 21, to: 70, weight: 1.5322232150915638}
+- {from: 22, to: 70, weight: 0.34565055601794165}
+- {from: 24, to: 70, weight: 0.6875006049812482}
+- {from: 21, to: 71, weight: -0.4683473974246162}
+- {from: 22, to: 71, weight: 1.774252469265844}
+- {from: 23, to: 71, weight: 4.410995730329979}
+- {from: 41, to: 71, weight: 3.018968722898226}
+- {from: 42, to: 71, weight: 1.5348424236459421}
+- {from: 72, to: 71, weight: 2.3486204654842426}
+- {from: 73, to: 71, weight: 1.2322298448273274}
+- {from: 74, to: 71, weight: 1.1932573920789604}
+- {from: 75, to: 71, weight: 1.208533933048536}
+- {from: 76, to: 71, weight: -0.3266174976685172}
+- {from: 21, to: 72, weight: -1.4958801905412282}
+- {from: 23, to: 72, weight: -2.292071392213787}
+- {from: 24, to: 72, weight: 1.0757356546545964}
+- {from: 41, to: 72, weight: -2.4979500931778382}
+- {from: 71, to: 72, weight: -1.6664972476103053}
+- {from: 73, to: 72, weight: -0.35165700358297575}
+- {from: 74, to: 72, weight: 0.5865759292226621}
+- {from: 75, to: 72, weight: 0.18703743334986875}
+- {from: 76, to: 72, weight: 0.3682083722552019}
+- {from: 22, to: 73, weight: -1.4865138086902152}
+- {from: 24, to: 73, weight: 0.9092792040659954}
+- {from: 41, to: 73, weight: 0.28273205124132267}
+- {from: 42, to: 73, weight: -4.598848418618113}
+- {from: 72, to: 73, weight: 1.3812152636165125}
+- {from: 75, to: 73, weight: -0.26213683523830605}
+- {from: 21, to: 74, weight: -1.5397211740404995}
+- {from: 22, to: 74, weight: 0.291114848351949}
+- {from: 23, to: 74, weight: -1.4352615692024817}
+- {from: 24, to: 74, weight: -0.056397217400616984}
+- {from: 41, to: 74, weight: -4.174576684445079}
+- {from: 42, to: 74, weight: -0.6562659907967647}
+- {from: 71, to: 74, weight: 0.4579273968067289}
+- {from: 72, to: 74, weight: -0.11497138062038058}
+- {from: 73, to: 74, weight: -0.48898056041583954}
+- {from: 74, to: 74, weight: 2.4962444811591107}
+- {from: 75, to: 74, weight: -0.4236791100887142}
+- {from: 76, to: 74, weight: -0.4984215443187834}
+- {from: 2, to: 75, weight: 0.9673116440788385}
+- {from: 5, to: 75, weight: -0.16934076849716584}
+- {from: 6, to: 75, weight: -0.6622362860913802}
+- {from: 7, to: 75, weight: 0.9403021015096592}
+- {from: 8, to: 75, weight: 0.40091434462933306}
+- {from: 10, to: 75, weight: 0.30284570188326154}
+- {from: 11, to: 75, weight: 1.0253787137390673}
+- {from: 14, to: 75, weight: -1.4887444064981827}
+- {from: 15, to: 75, weight: 1.1434851850426808}
+- {from: 16, to: 75, weight: 1.106225661049}
+- {from: 18, to: 75, weight: 0.391772863635269}
+- {from: 19, to: 75, weight: 0.4165135859894129}
+- {from: 20, to: 75, weight: 0.7646238052522127}
+- {from: 1, to: 76, weight: 1.3913580577776934}
+- {from: 5, to: 76, weight: 3.6234625667157565}
+- {from: 6, to: 76, weight: 0.813261651113757}
+- {from: 8, to: 76, weight: 0.2388888570309491}
+- {from: 9, to: 76, weight: -0.048276420072337456}
+- {from: 13, to: 76, weight: 0.2405900839005777}
+- {from: 14, to: 76, weight: -0.4522808434107853}
+- {from: 16, to: 76, weight: 1.6352402140445934}
+- {from: 17, to: 76, weight: -0.015254532384984643}
+- {from: 20, to: 76, weight: 1.5250296429506556}
