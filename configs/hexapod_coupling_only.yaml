@@ -2,7 +2,8 @@
 # evolution changes the coupling net and the legs' interface weights only, so whatever the
 # hexapod gains over the uncoupled assembly is the coupling's.
 #   ens3 evolve configs/hexapod_coupling_only.yaml --jobs 2
-# Same settings and cost as configs/hexapod_from_rail.yaml (~45 s per generation on 2 cores).
+# Same settings and cost as configs/hexapod_from_rail.yaml (~45 s per generation on 2 cores);
+# 45 generations made configs/nets/hexapod_coupled_rail_legs.yaml (see README).
 world: hexapod
 scenarios: [flat]
 steps: 150
@@ -10,7 +11,7 @@ warmup: 20
 trials: 2                    # one trial per team was too noisy to select on
 noise: 0.02
 seed: 1
-generations: 22
+generations: 45
 fitness:
   carried_distance: 1.0      # distance made while the legs carry the body (dragging earns ~15 %)
   smooth_oscillation: 0.02   # a little reward for large, smooth joint movements

@@ -49,3 +49,22 @@ def test_coevolved_hexapod_carries_its_body_and_outwalks_the_uncoupled_rail_legs
         assert not team.fallen and team.support > 0.75
         assert team.forward_distance > plain.forward_distance + 0.05
         assert team.carried_distance > 3 * plain.carried_distance
+
+
+def test_rail_legs_unchanged_but_coupled_carry_the_body_the_uncoupled_ones_drop():
+    """Only the coupling (and the legs' interface weights) evolved, the legs are the rail
+    ones: the coupling alone keeps the body up and multiplies the distance carried."""
+    from nets import seed_net
+    from nets.connector import assemble
+
+    rail_legs = [load_net(NETS / f"{leg}.yaml") for leg in ("fore", "middle", "hind")]
+    uncoupled = assemble(*rail_legs, seed_net("coupling-none"))
+    coupled = load_net(NETS / "hexapod_coupled_rail_legs.yaml")
+    world = make_world("hexapod")
+    for seed in (0, 1):
+        plain = run_trial(uncoupled, world, load_scenario("flat"), 200, seed, warmup=20)
+        team = run_trial(coupled, world, load_scenario("flat"), 200, seed, warmup=20)
+        assert plain.fallen and not team.fallen
+        assert team.support > 0.55 > 0.5 > plain.support
+        assert team.forward_distance > 0.2
+        assert team.carried_distance > 2 * plain.carried_distance

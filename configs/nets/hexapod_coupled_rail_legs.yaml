@@ -1,0 +1,593 @@
+ens3-net: 1
+name: hexapod
+description: the rail-evolved legs configs/nets/fore, middle, hind unchanged (frozen), with the coupling and interface weights of 45 generations of configs/hexapod_coupling_only.yaml
+meta:
+  assembled:
+    fore: rail-fore
+    middle: rail-middle
+    hind: rail-hind
+    coupling: coupling-ipsilateral
+    mode: any
+  team:
+    fore: 140
+    middle: 140
+    hind: 132
+    coupling: 147
+  generation: 44
+  individual: 22
+  parent: null
+  fitness: 0.2205952150981382
+  terms:
+    body_height: 0.05527574535114797
+    carried_distance: 0.21986375431084892
+    energy: 19.655900720227606
+    failed: 0.0
+    fallen: 0.0
+    forward_distance: 0.3047314459558953
+    jerk: 0.7214505788625337
+    mean_speed: 0.02031542973039302
+    oscillation: 0.30021656397443897
+    smooth_oscillation: 0.036573039364463406
+    stuck: 0.0
+    support: 0.8155421967976817
+neurons:
+- {id: 1, role: input, label: R1.TC-angle, protected: true}
+- {id: 2, role: input, label: R1.CTr-angle, protected: true}
+- {id: 3, role: input, label: R1.FTi-angle, protected: true}
+- {id: 4, role: input, label: R1.foot, protected: true}
+- {id: 5, role: input, label: R2.TC-angle, protected: true}
+- {id: 6, role: input, label: R2.CTr-angle, protected: true}
+- {id: 7, role: input, label: R2.FTi-angle, protected: true}
+- {id: 8, role: input, label: R2.foot, protected: true}
+- {id: 9, role: input, label: R3.TC-angle, protected: true}
+- {id: 10, role: input, label: R3.CTr-angle, protected: true}
+- {id: 11, role: input, label: R3.FTi-angle, protected: true}
+- {id: 12, role: input, label: R3.foot, protected: true}
+- {id: 13, role: input, label: L1.TC-angle, protected: true}
+- {id: 14, role: input, label: L1.CTr-angle, protected: true}
+- {id: 15, role: input, label: L1.FTi-angle, protected: true}
+- {id: 16, role: input, label: L1.foot, protected: true}
+- {id: 17, role: input, label: L2.TC-angle, protected: true}
+- {id: 18, role: input, label: L2.CTr-angle, protected: true}
+- {id: 19, role: input, label: L2.FTi-angle, protected: true}
+- {id: 20, role: input, label: L2.foot, protected: true}
+- {id: 21, role: input, label: L3.TC-angle, protected: true}
+- {id: 22, role: input, label: L3.CTr-angle, protected: true}
+- {id: 23, role: input, label: L3.FTi-angle, protected: true}
+- {id: 24, role: input, label: L3.foot, protected: true}
+- {id: 25, role: output, label: R1.TC-motor, bias: -0.5527797496618354, protected: true}
+- {id: 26, role: output, label: R1.CTr-motor, bias: -0.40558383679752047, protected: true}
+- {id: 27, role: output, label: R1.FTi-motor, bias: 0.4469104051340178, protected: true}
+- {id: 28, role: output, label: R2.TC-motor, bias: 0.8741909351827747, protected: true}
+- {id: 29, role: output, label: R2.CTr-motor, bias: -0.9801047522834045, protected: true}
+- {id: 30, role: output, label: R2.FTi-motor, bias: 1.0290502257785854, protected: true}
+- {id: 31, role: output, label: R3.TC-motor, protected: true}
+- {id: 32, role: output, label: R3.CTr-motor, protected: true}
+- {id: 33, role: output, label: R3.FTi-motor, bias: 0.5507078193193061, protected: true}
+- {id: 34, role: output, label: L1.TC-motor, bias: -0.5527797496618354, protected: true}
+- {id: 35, role: output, label: L1.CTr-motor, bias: -0.40558383679752047, protected: true}
+- {id: 36, role: output, label: L1.FTi-motor, bias: 0.4469104051340178, protected: true}
+- {id: 37, role: output, label: L2.TC-motor, bias: 0.8741909351827747, protected: true}
+- {id: 38, role: output, label: L2.CTr-motor, bias: -0.9801047522834045, protected: true}
+- {id: 39, role: output, label: L2.FTi-motor, bias: 1.0290502257785854, protected: true}
+- {id: 40, role: output, label: L3.TC-motor, protected: true}
+- {id: 41, role: output, label: L3.CTr-motor, protected: true}
+- {id: 42, role: output, label: L3.FTi-motor, bias: 0.5507078193193061, protected: true}
+- {id: 43, role: hidden, label: R1.8, bias: 0.5949087902650485, protected: true}
+- {id: 44, role: hidden, label: R1.11, protected: true}
+- {id: 45, role: hidden, label: R1.12, protected: true}
+- {id: 46, role: hidden, label: R1.iface-1, protected: true}
+- {id: 47, role: hidden, label: R1.iface-2, protected: true}
+- {id: 48, role: hidden, label: R2.8, bias: -0.033206140501670055, protected: true}
+- {id: 49, role: hidden, label: R2.9, bias: -0.5660314220376234, protected: true}
+- {id: 50, role: hidden, label: R2.10, bias: 0.6129413459133424, protected: true}
+- {id: 51, role: hidden, label: R2.11, bias: -0.34217713689376306, protected: true}
+- {id: 52, role: hidden, label: R2.iface-1, protected: true}
+- {id: 53, role: hidden, label: R2.iface-2, protected: true}
+- {id: 54, role: hidden, label: R3.8, bias: -1.419347359023801, protected: true}
+- {id: 55, role: hidden, label: R3.9, bias: 0.18801981297805823, protected: true}
+- {id: 56, role: hidden, label: R3.10, protected: true}
+- {id: 57, role: hidden, label: R3.11, bias: -0.6386830883337042, protected: true}
+- {id: 58, role: hidden, label: R3.iface-1, protected: true}
+- {id: 59, role: hidden, label: R3.iface-2, protected: true}
+- {id: 60, role: hidden, label: L1.8, bias: 0.5949087902650485, protected: true}
+- {id: 61, role: hidden, label: L1.11, protected: true}
+- {id: 62, role: hidden, label: L1.12, protected: true}
+- {id: 63, role: hidden, label: L1.iface-1, protected: true}
+- {id: 64, role: hidden, label: L1.iface-2, protected: true}
+- {id: 65, role: hidden, label: L2.8, bias: -0.033206140501670055, protected: true}
+- {id: 66, role: hidden, label: L2.9, bias: -0.5660314220376234, protected: true}
+- {id: 67, role: hidden, label: L2.10, bias: 0.6129413459133424, protected: true}
+- {id: 68, role: hidden, label: L2.11, bias: -0.34217713689376306, protected: true}
+- {id: 69, role: hidden, label: L2.iface-1, protected: true}
+- {id: 70, role: hidden, label: L2.iface-2, protected: true}
+- {id: 71, role: hidden, label: L3.8, bias: -1.419347359023801, protected: true}
+- {id: 72, role: hidden, label: L3.9, bias: 0.18801981297805823, protected: true}
+- {id: 73, role: hidden, label: L3.10, protected: true}
+- {id: 74, role: hidden, label: L3.11, bias: -0.6386830883337042, protected: true}
+- {id: 75, role: hidden, label: L3.iface-1, protected: true}
+- {id: 76, role: hidden, label: L3.iface-2, protected: true}
+synapses:
+- {from: 25, to: 25, weight: 0.31703178713983027, protected: true}
+- {from: 26, to: 25, weight: -0.873289638092924, protected: true}
+- {from: 43, to: 25, weight: 1.7626120421852636, protected: true}
+- {from: 44, to: 25, weight: 0.10053629460273869, protected: true}
+- {from: 45, to: 25, weight: -0.25496803229343656, protected: true}
+- {from: 46, to: 25, weight: 0.6627046285948148}
+- {from: 47, to: 25, weight: 1.108637329562204}
+- {from: 1, to: 26, weight: -0.3297348865254289, protected: true}
+- {from: 2, to: 26, weight: -2.661634420810587, protected: true}
+- {from: 3, to: 26, weight: 1.7344283416153041, protected: true}
+- {from: 4, to: 26, weight: -0.5236964782124975, protected: true}
+- {from: 25, to: 26, weight: 1.1946620407460216, protected: true}
+- {from: 43, to: 26, weight: -1.9949857763815753, protected: true}
+- {from: 45, to: 26, weight: 1.1522631379440078, protected: true}
+- {from: 46, to: 26, weight: 1.5367708977512007}
+- {from: 47, to: 26, weight: -1.9834990042571405}
+- {from: 4, to: 27, weight: 1.7222221679259722, protected: true}
+- {from: 25, to: 27, weight: -0.5586687699990333, protected: true}
+- {from: 26, to: 27, weight: 1.351880590817883, protected: true}
+- {from: 27, to: 27, weight: -0.17942015283416007, protected: true}
+- {from: 43, to: 27, weight: -0.5540338929866712, protected: true}
+- {from: 44, to: 27, weight: -0.21483979905151285, protected: true}
+- {from: 6, to: 28, weight: -4.0065494219337, protected: true}
+- {from: 7, to: 28, weight: -2.262162422090004, protected: true}
+- {from: 8, to: 28, weight: -0.5077593963502738, protected: true}
+- {from: 28, to: 28, weight: 1.6742478761697992, protected: true}
+- {from: 48, to: 28, weight: -2.7112712943482657, protected: true}
+- {from: 50, to: 28, weight: 2.1450112902579095, protected: true}
+- {from: 51, to: 28, weight: -1.8157861775921988, protected: true}
+- {from: 5, to: 29, weight: 0.9336933393351652, protected: true}
+- {from: 6, to: 29, weight: 2.503243861750961, protected: true}
+- {from: 7, to: 29, weight: 0.46237231520135047, protected: true}
+- {from: 28, to: 29, weight: 2.0797265998033456, protected: true}
+- {from: 29, to: 29, weight: 0.9827997598394576, protected: true}
+- {from: 48, to: 29, weight: 2.600023294409755, protected: true}
+- {from: 52, to: 29, weight: -3.0073598196416493}
+- {from: 53, to: 29, weight: 2.415244255350201}
+- {from: 5, to: 30, weight: 2.1216749388786416, protected: true}
+- {from: 8, to: 30, weight: 1.9602159143250026, protected: true}
+- {from: 28, to: 30, weight: 1.779418233177544, protected: true}
+- {from: 48, to: 30, weight: -2.3348914067531354, protected: true}
+- {from: 50, to: 30, weight: -1.7326914736245396, protected: true}
+- {from: 52, to: 30, weight: -1.0364542242826302}
+- {from: 10, to: 31, weight: -1.9555977668541453, protected: true}
+- {from: 12, to: 31, weight: 0.07958873009916823, protected: true}
+- {from: 31, to: 31, weight: 0.006889653817388597, protected: true}
+- {from: 32, to: 31, weight: -2.3564950458972365, protected: true}
+- {from: 54, to: 31, weight: -1.7267202684392173, protected: true}
+- {from: 57, to: 31, weight: 1.084140661902747, protected: true}
+- {from: 58, to: 31, weight: 0.3595225972590545}
+- {from: 59, to: 31, weight: -0.3791723238912048}
+- {from: 9, to: 32, weight: 2.4524587284664605, protected: true}
+- {from: 10, to: 32, weight: -3.5030443608736626, protected: true}
+- {from: 12, to: 32, weight: -1.3788374233246725, protected: true}
+- {from: 32, to: 32, weight: 2.02175271593367, protected: true}
+- {from: 54, to: 32, weight: -0.33659856859639214, protected: true}
+- {from: 55, to: 32, weight: -0.8812663853467414, protected: true}
+- {from: 57, to: 32, weight: 0.7028624030022399, protected: true}
+- {from: 58, to: 32, weight: 2.620646093201647}
+- {from: 59, to: 32, weight: 0.017687123463301035}
+- {from: 9, to: 33, weight: 1.2548732695246865, protected: true}
+- {from: 10, to: 33, weight: -2.1125197189335863, protected: true}
+- {from: 12, to: 33, weight: 1.608423916762182, protected: true}
+- {from: 31, to: 33, weight: 0.6377131380245727, protected: true}
+- {from: 54, to: 33, weight: -2.5229870096237903, protected: true}
+- {from: 56, to: 33, weight: -1.2377614763821467, protected: true}
+- {from: 58, to: 33, weight: 1.0673243887066386}
+- {from: 34, to: 34, weight: 0.31703178713983027, protected: true}
+- {from: 35, to: 34, weight: -0.873289638092924, protected: true}
+- {from: 60, to: 34, weight: 1.7626120421852636, protected: true}
+- {from: 61, to: 34, weight: 0.10053629460273869, protected: true}
+- {from: 62, to: 34, weight: -0.25496803229343656, protected: true}
+- {from: 63, to: 34, weight: 0.6627046285948148}
+- {from: 64, to: 34, weight: 1.108637329562204}
+- {from: 13, to: 35, weight: -0.3297348865254289, protected: true}
+- {from: 14, to: 35, weight: -2.661634420810587, protected: true}
+- {from: 15, to: 35, weight: 1.7344283416153041, protected: true}
+- {from: 16, to: 35, weight: -0.5236964782124975, protected: true}
+- {from: 34, to: 35, weight: 1.1946620407460216, protected: true}
+- {from: 60, to: 35, weight: -1.9949857763815753, protected: true}
+- {from: 62, to: 35, weight: 1.1522631379440078, protected: true}
+- {from: 63, to: 35, weight: 1.5367708977512007}
+- {from: 64, to: 35, weight: -1.9834990042571405}
+- {from: 16, to: 36, weight: 1.7222221679259722, protected: true}
+- {from: 34, to: 36, weight: -0.5586687699990333, protected: true}
+- {from: 35, to: 36, weight: 1.351880590817883, protected: true}
+- {from: 36, to: 36, weight: -0.17942015283416007, protected: true}
+- {from: 60, to: 36, weight: -0.5540338929866712, protected: true}
+- {from: 61, to: 36, weight: -0.21483979905151285, protected: true}
+- {from: 18, to: 37, weight: -4.0065494219337, protected: true}
+- {from: 19, to: 37, weight: -2.262162422090004, protected: true}
+- {from: 20, to: 37, weight: -0.5077593963502738, protected: true}
+- {from: 37, to: 37, weight: 1.6742478761697992, protected: true}
+- {from: 65, to: 37, weight: -2.7112712943482657, protected: true}
+- {from: 67, to: 37, weight: 2.1450112902579095, protected: true}
+- {from: 68, to: 37, weight: -1.8157861775921988, protected: true}
+- {from: 17, to: 38, weight: 0.9336933393351652, protected: true}
+- {from: 18, to: 38, weight: 2.503243861750961, protected: true}
+- {from: 19, to: 38, weight: 0.46237231520135047, protected: true}
+- {from: 37, to: 38, weight: 2.0797265998033456, protected: true}
+- {from: 38, to: 38, weight: 0.9827997598394576, protected: true}
+- {from: 65, to: 38, weight: 2.600023294409755, protected: true}
+- {from: 69, to: 38, weight: -3.0073598196416493}
+- {from: 70, to: 38, weight: 2.415244255350201}
+- {from: 17, to: 39, weight: 2.1216749388786416, protected: true}
+- {from: 20, to: 39, weight: 1.9602159143250026, protected: true}
+- {from: 37, to: 39, weight: 1.779418233177544, protected: true}
+- {from: 65, to: 39, weight: -2.3348914067531354, protected: true}
+- {from: 67, to: 39, weight: -1.7326914736245396, protected: true}
+- {from: 69, to: 39, weight: -1.0364542242826302}
+- {from: 22, to: 40, weight: -1.9555977668541453, protected: true}
+- {from: 24, to: 40, weight: 0.07958873009916823, protected: true}
+- {from: 40, to: 40, weight: 0.006889653817388597, protected: true}
+- {from: 41, to: 40, weight: -2.3564950458972365, protected: true}
+- {from: 71, to: 40, weight: -1.7267202684392173, protected: true}
+- {from: 74, to: 40, weight: 1.084140661902747, protected: true}
+- {from: 75, to: 40, weight: 0.3595225972590545}
+- {from: 76, to: 40, weight: -0.3791723238912048}
+- {from: 21, to: 41, weight: 2.4524587284664605, protected: true}
+- {from: 22, to: 41, weight: -3.5030443608736626, protected: true}
+- {from: 24, to: 41, weight: -1.3788374233246725, protected: true}
+- {from: 41, to: 41, weight: 2.02175271593367, protected: true}
+- {from: 71, to: 41, weight: -0.33659856859639214, protected: true}
+- {from: 72, to: 41, weight: -0.8812663853467414, protected: true}
+- {from: 74, to: 41, weight: 0.7028624030022399, protected: true}
+- {from: 75, to: 41, weight: 2.620646093201647}
+- {from: 76, to: 41, weight: 0.017687123463301035}
+- {from: 21, to: 42, weight: 1.2548732695246865, protected: true}
+- {from: 22, to: 42, weight: -2.1125197189335863, protected: true}
+- {from: 24, to: 42, weight: 1.608423916762182, protected: true}
+- {from: 40, to: 42, weight: 0.6377131380245727, protected: true}
+- {from: 71, to: 42, weight: -2.5229870096237903, protected: true}
+- {from: 73, to: 42, weight: -1.2377614763821467, protected: true}
+- {from: 75, to: 42, weight: 1.0673243887066386}
+- {from: 1, to: 43, weight: 0.22284050752338436, protected: true}
+- {from: 2, to: 43, weight: 1.5985357803905966, protected: true}
+- {from: 3, to: 43, weight: -2.0197472443741793, protected: true}
+- {from: 4, to: 43, weight: 0.5163343266610172, protected: true}
+- {from: 25, to: 43, weight: -1.1500420890644238, protected: true}
+- {from: 26, to: 43, weight: -0.8983419444806926, protected: true}
+- {from: 27, to: 43, weight: 2.7027995194829924, protected: true}
+- {from: 45, to: 43, weight: -0.028938696844001077, protected: true}
+- {from: 1, to: 44, weight: -0.7209122751419738, protected: true}
+- {from: 2, to: 44, weight: -0.01434452880172829, protected: true}
+- {from: 3, to: 44, weight: -2.3270387516533146, protected: true}
+- {from: 4, to: 44, weight: -0.22877095222791655, protected: true}
+- {from: 25, to: 44, weight: 2.1784681755015347, protected: true}
+- {from: 26, to: 44, weight: 0.5849533904282402, protected: true}
+- {from: 43, to: 44, weight: -0.8493311488930283, protected: true}
+- {from: 44, to: 44, weight: -0.00776307407683835, protected: true}
+- {from: 45, to: 44, weight: 2.1335890306448553, protected: true}
+- {from: 46, to: 44, weight: 2.022365467986147}
+- {from: 47, to: 44, weight: 0.8030376813029929}
+- {from: 1, to: 45, weight: -0.9558819206866519, protected: true}
+- {from: 2, to: 45, weight: -0.5396202786036681, protected: true}
+- {from: 3, to: 45, weight: -2.0522028054203867, protected: true}
+- {from: 25, to: 45, weight: 0.12263024753059679, protected: true}
+- {from: 26, to: 45, weight: 0.18675076048361608, protected: true}
+- {from: 43, to: 45, weight: -1.1683027519848104, protected: true}
+- {from: 46, to: 45, weight: 0.0035255935160968532}
+- {from: 47, to: 45, weight: -0.6875948548680451}
+- {from: 5, to: 46, weight: -1.7162312897366305}
+- {from: 8, to: 46, weight: 0.15549174666670992}
+- {from: 9, to: 46, weight: -1.141390841852081}
+- {from: 10, to: 46, weight: -1.6560708021173602}
+- {from: 11, to: 46, weight: -0.6222760674452188}
+- {from: 12, to: 46, weight: 2.04021945197039}
+- {from: 13, to: 46, weight: -1.2093028793939349}
+- {from: 14, to: 46, weight: 1.8282962705035612}
+- {from: 20, to: 46, weight: 1.226785048930594}
+- {from: 21, to: 46, weight: 0.9510986359287151}
+- {from: 23, to: 46, weight: -1.2842911536479158}
+- {from: 5, to: 47, weight: -0.4167025551087723}
+- {from: 6, to: 47, weight: 1.0400472804674892}
+- {from: 10, to: 47, weight: -1.673207582162801}
+- {from: 12, to: 47, weight: 1.7904391651177904}
+- {from: 13, to: 47, weight: -1.059024007849815}
+- {from: 14, to: 47, weight: 1.8884091150714053}
+- {from: 15, to: 47, weight: -0.43058612444356414}
+- {from: 16, to: 47, weight: 0.20665017838018582}
+- {from: 19, to: 47, weight: -0.19810955986802017}
+- {from: 20, to: 47, weight: -2.055250445273399}
+- {from: 21, to: 47, weight: 1.0047295666601699}
+- {from: 22, to: 47, weight: 0.09192071687594212}
+- {from: 23, to: 47, weight: 0.5808930167977328}
+- {from: 24, to: 47, weight: 3.313544958063236}
+- {from: 5, to: 48, weight: 2.7726281373868598, protected: true}
+- {from: 6, to: 48, weight: 3.0799351306438334, protected: true}
+- {from: 7, to: 48, weight: -2.4509749352774732, protected: true}
+- {from: 8, to: 48, weight: -0.9623006140228904, protected: true}
+- {from: 28, to: 48, weight: 2.1748421323712375, protected: true}
+- {from: 29, to: 48, weight: -0.6722638291966998, protected: true}
+- {from: 50, to: 48, weight: 0.26079744283761347, protected: true}
+- {from: 52, to: 48, weight: 2.33452261836286}
+- {from: 53, to: 48, weight: -0.8268130249544859}
+- {from: 5, to: 49, weight: -0.3620695402861004, protected: true}
+- {from: 6, to: 49, weight: -1.4221268587270122, protected: true}
+- {from: 7, to: 49, weight: 1.9422707441000333, protected: true}
+- {from: 8, to: 49, weight: -1.3219934317654882, protected: true}
+- {from: 28, to: 49, weight: 2.300224903106329, protected: true}
+- {from: 29, to: 49, weight: -2.4844179400386324, protected: true}
+- {from: 30, to: 49, weight: -1.546223673490975, protected: true}
+- {from: 48, to: 49, weight: -3.01335067268446, protected: true}
+- {from: 50, to: 49, weight: 1.6787432107624558, protected: true}
+- {from: 53, to: 49, weight: 0.20779496219373683}
+- {from: 5, to: 50, weight: -4.402731582472921, protected: true}
+- {from: 6, to: 50, weight: 1.8173864397995878, protected: true}
+- {from: 7, to: 50, weight: 1.9461588864899266, protected: true}
+- {from: 28, to: 50, weight: 0.6262530027674484, protected: true}
+- {from: 29, to: 50, weight: -2.203517677305458, protected: true}
+- {from: 30, to: 50, weight: 0.6614085294714938, protected: true}
+- {from: 51, to: 50, weight: -1.1967159490067132, protected: true}
+- {from: 52, to: 50, weight: 1.2093955898427264}
+- {from: 7, to: 51, weight: 0.9704538542920829, protected: true}
+- {from: 28, to: 51, weight: 2.863136914911035, protected: true}
+- {from: 48, to: 51, weight: 4.742830652155023, protected: true}
+- {from: 50, to: 51, weight: -1.655458060869277, protected: true}
+- {from: 1, to: 52, weight: -5.310688077144652}
+- {from: 2, to: 52, weight: 0.7554475907538603}
+- {from: 3, to: 52, weight: 0.53870555104984}
+- {from: 4, to: 52, weight: 0.6601320610814141}
+- {from: 9, to: 52, weight: 0.025237769144713207}
+- {from: 10, to: 52, weight: 5.85397531477367}
+- {from: 11, to: 52, weight: 0.1841137997768326}
+- {from: 12, to: 52, weight: 0.9803878964558794}
+- {from: 13, to: 52, weight: -1.0329184656377688}
+- {from: 14, to: 52, weight: -1.5566412247392585}
+- {from: 16, to: 52, weight: 1.030401245636761}
+- {from: 22, to: 52, weight: -0.27235170620897686}
+- {from: 23, to: 52, weight: 1.1069052414404985}
+- {from: 1, to: 53, weight: 2.3114000571622584}
+- {from: 4, to: 53, weight: 0.395384011910754}
+- {from: 11, to: 53, weight: -0.6010294550223285}
+- {from: 12, to: 53, weight: 0.6473633237338587}
+- {from: 13, to: 53, weight: -0.6129831992800492}
+- {from: 14, to: 53, weight: -1.1886028386609935}
+- {from: 15, to: 53, weight: 3.3418476174040554}
+- {from: 16, to: 53, weight: -0.9893391447624227}
+- {from: 17, to: 53, weight: 0.2057257053033791}
+- {from: 18, to: 53, weight: 0.2662004755945287}
+- {from: 19, to: 53, weight: -0.022745399210387873}
+- {from: 21, to: 53, weight: -1.6007943205098882}
+- {from: 22, to: 53, weight: -2.2403908396041525}
+- {from: 23, to: 53, weight: -1.2440083751944864}
+- {from: 9, to: 54, weight: -0.2723723382979202, protected: true}
+- {from: 10, to: 54, weight: -0.4580101283787126, protected: true}
+- {from: 11, to: 54, weight: 3.5801983693963058, protected: true}
+- {from: 32, to: 54, weight: 2.548254872054005, protected: true}
+- {from: 33, to: 54, weight: 0.49987563292938, protected: true}
+- {from: 55, to: 54, weight: 1.100807399879597, protected: true}
+- {from: 56, to: 54, weight: 0.6956036444890805, protected: true}
+- {from: 58, to: 54, weight: 0.8098440953823087}
+- {from: 59, to: 54, weight: 0.857097287672315}
+- {from: 9, to: 55, weight: -1.4949626837867223, protected: true}
+- {from: 10, to: 55, weight: 0.2994168233910754, protected: true}
+- {from: 11, to: 55, weight: -0.7584859199857629, protected: true}
+- {from: 32, to: 55, weight: -1.2348040908249316, protected: true}
+- {from: 54, to: 55, weight: -1.6664972476103053, protected: true}
+- {from: 56, to: 55, weight: -0.509062896374797, protected: true}
+- {from: 57, to: 55, weight: 0.696886161459343, protected: true}
+- {from: 58, to: 55, weight: -1.316737535787802}
+- {from: 59, to: 55, weight: -0.2841833100259993}
+- {from: 10, to: 56, weight: -0.2686683873226098, protected: true}
+- {from: 12, to: 56, weight: 0.8815192844228766, protected: true}
+- {from: 31, to: 56, weight: 1.6791309140503432, protected: true}
+- {from: 32, to: 56, weight: 0.275208353614922, protected: true}
+- {from: 33, to: 56, weight: -3.8403601386972674, protected: true}
+- {from: 54, to: 56, weight: -1.3664458698579856, protected: true}
+- {from: 55, to: 56, weight: -0.7395949477494126, protected: true}
+- {from: 59, to: 56, weight: 2.7601742677721974}
+- {from: 10, to: 57, weight: 0.9908747186772922, protected: true}
+- {from: 11, to: 57, weight: -2.5452901991423658, protected: true}
+- {from: 32, to: 57, weight: -3.3556419779158393, protected: true}
+- {from: 33, to: 57, weight: -0.9431573646760577, protected: true}
+- {from: 56, to: 57, weight: -0.5444116202929321, protected: true}
+- {from: 57, to: 57, weight: 2.066039848426584, protected: true}
+- {from: 59, to: 57, weight: -1.5299111828492176}
+- {from: 1, to: 58, weight: 5.885668041606613}
+- {from: 2, to: 58, weight: -0.3174714563847832}
+- {from: 3, to: 58, weight: -0.1973020987077359}
+- {from: 4, to: 58, weight: -0.049468201544087945}
+- {from: 5, to: 58, weight: 1.904440299687403}
+- {from: 6, to: 58, weight: -0.4131029429475296}
+- {from: 7, to: 58, weight: -1.2524708943344314}
+- {from: 8, to: 58, weight: 1.4963783995897268}
+- {from: 14, to: 58, weight: -0.3473689152776453}
+- {from: 18, to: 58, weight: -1.55229942678932}
+- {from: 19, to: 58, weight: 0.8045029517533826}
+- {from: 20, to: 58, weight: 1.2798411524465152}
+- {from: 23, to: 58, weight: -0.3636197076888301}
+- {from: 24, to: 58, weight: -1.0608205406186206}
+- {from: 3, to: 59, weight: 0.5286222035680639}
+- {from: 4, to: 59, weight: -2.2115077310888305}
+- {from: 6, to: 59, weight: 0.1552935293637323}
+- {from: 7, to: 59, weight: -0.2978591943138147}
+- {from: 8, to: 59, weight: 1.597098463831115}
+- {from: 14, to: 59, weight: 3.291507303390235}
+- {from: 15, to: 59, weight: -0.09125773590094871}
+- {from: 16, to: 59, weight: -0.07020089343595452}
+- {from: 17, to: 59, weight: 0.042363884688700115}
+- {from: 18, to: 59, weight: -0.11236074515943856}
+- {from: 19, to: 59, weight: -0.864378258903246}
+- {from: 21, to: 59, weight: -1.0909211992151644}
+- {from: 22, to: 59, weight: -0.9235018406028894}
+- {from: 24, to: 59, weight: -0.7277408262140223}
+- {from: 13, to: 60, weight: 0.22284050752338436, protected: true}
+- {from: 14, to: 60, weight: 1.5985357803905966, protected: true}
+- {from: 15, to: 60, weight: -2.0197472443741793, protected: true}
+- {from: 16, to: 60, weight: 0.5163343266610172, protected: true}
+- {from: 34, to: 60, weight: -1.1500420890644238, protected: true}
+- {from: 35, to: 60, weight: -0.8983419444806926, protected: true}
+- {from: 36, to: 60, weight: 2.7027995194829924, protected: true}
+- {from: 62, to: 60, weight: -0.028938696844001077, protected: true}
+- {from: 13, to: 61, weight: -0.7209122751419738, protected: true}
+- {from: 14, to: 61, weight: -0.01434452880172829, protected: true}
+- {from: 15, to: 61, weight: -2.3270387516533146, protected: true}
+- {from: 16, to: 61, weight: -0.22877095222791655, protected: true}
+- {from: 34, to: 61, weight: 2.1784681755015347, protected: true}
+- {from: 35, to: 61, weight: 0.5849533904282402, protected: true}
+- {from: 60, to: 61, weight: -0.8493311488930283, protected: true}
+- {from: 61, to: 61, weight: -0.00776307407683835, protected: true}
+- {from: 62, to: 61, weight: 2.1335890306448553, protected: true}
+- {from: 63, to: 61, weight: 2.022365467986147}
+- {from: 64, to: 61, weight: 0.8030376813029929}
+- {from: 13, to: 62, weight: -0.9558819206866519, protected: true}
+- {from: 14, to: 62, weight: -0.5396202786036681, protected: true}
+- {from: 15, to: 62, weight: -2.0522028054203867, protected: true}
+- {from: 34, to: 62, weight: 0.12263024753059679, protected: true}
+- {from: 35, to: 62, weight: 0.18675076048361608, protected: true}
+- {from: 60, to: 62, weight: -1.1683027519848104, protected: true}
+- {from: 63, to: 62, weight: 0.0035255935160968532}
+- {from: 64, to: 62, weight: -0.6875948548680451}
+- {from: 1, to: 63, weight: 1.9056459418114144}
+- {from: 2, to: 63, weight: 0.31864369211900784}
+- {from: 3, to: 63, weight: 2.1969679983992916}
+- {from: 4, to: 63, weight: -2.1136539808422294}
+- {from: 5, to: 63, weight: 2.3381801219155034}
+- {from: 6, to: 63, weight: -0.7601033679964354}
+- {from: 7, to: 63, weight: 1.5083123170702095}
+- {from: 8, to: 63, weight: -1.265912179971782}
+- {from: 9, to: 63, weight: 0.2070940589378489}
+- {from: 10, to: 63, weight: 1.7723740679040847}
+- {from: 11, to: 63, weight: 0.7438547696831135}
+- {from: 12, to: 63, weight: 1.7755619670107938}
+- {from: 17, to: 63, weight: 0.10503857197415231}
+- {from: 19, to: 63, weight: -0.6533812012611329}
+- {from: 20, to: 63, weight: 0.6102923164688963}
+- {from: 22, to: 63, weight: 0.4528032383124827}
+- {from: 23, to: 63, weight: 0.054068326253225774}
+- {from: 1, to: 64, weight: 0.26051086076961094}
+- {from: 3, to: 64, weight: 0.42236403706406356}
+- {from: 4, to: 64, weight: 1.7910791031252198}
+- {from: 5, to: 64, weight: 4.230337485520526}
+- {from: 6, to: 64, weight: 0.017117342612917752}
+- {from: 7, to: 64, weight: -0.8309127517755412}
+- {from: 8, to: 64, weight: 0.9579400658604302}
+- {from: 9, to: 64, weight: 2.7273263161738726}
+- {from: 11, to: 64, weight: 1.635352177517101}
+- {from: 12, to: 64, weight: 2.542645634513144}
+- {from: 17, to: 64, weight: 0.8886671759458764}
+- {from: 18, to: 64, weight: 0.8167132910653322}
+- {from: 19, to: 64, weight: 0.8766731703552743}
+- {from: 20, to: 64, weight: 1.3411934639419472}
+- {from: 21, to: 64, weight: 0.24189328055765486}
+- {from: 23, to: 64, weight: -1.7091286413174374}
+- {from: 24, to: 64, weight: 2.7137015380557608}
+- {from: 17, to: 65, weight: 2.7726281373868598, protected: true}
+- {from: 18, to: 65, weight: 3.0799351306438334, protected: true}
+- {from: 19, to: 65, weight: -2.4509749352774732, protected: true}
+- {from: 20, to: 65, weight: -0.9623006140228904, protected: true}
+- {from: 37, to: 65, weight: 2.1748421323712375, protected: true}
+- {from: 38, to: 65, weight: -0.6722638291966998, protected: true}
+- {from: 67, to: 65, weight: 0.26079744283761347, protected: true}
+- {from: 69, to: 65, weight: 2.33452261836286}
+- {from: 70, to: 65, weight: -0.8268130249544859}
+- {from: 17, to: 66, weight: -0.3620695402861004, protected: true}
+- {from: 18, to: 66, weight: -1.4221268587270122, protected: true}
+- {from: 19, to: 66, weight: 1.9422707441000333, protected: true}
+- {from: 20, to: 66, weight: -1.3219934317654882, protected: true}
+- {from: 37, to: 66, weight: 2.300224903106329, protected: true}
+- {from: 38, to: 66, weight: -2.4844179400386324, protected: true}
+- {from: 39, to: 66, weight: -1.546223673490975, protected: true}
+- {from: 65, to: 66, weight: -3.01335067268446, protected: true}
+- {from: 67, to: 66, weight: 1.6787432107624558, protected: true}
+- {from: 70, to: 66, weight: 0.20779496219373683}
+- {from: 17, to: 67, weight: -4.402731582472921, protected: true}
+- {from: 18, to: 67, weight: 1.8173864397995878, protected: true}
+- {from: 19, to: 67, weight: 1.9461588864899266, protected: true}
+- {from: 37, to: 67, weight: 0.6262530027674484, protected: true}
+- {from: 38, to: 67, weight: -2.203517677305458, protected: true}
+- {from: 39, to: 67, weight: 0.6614085294714938, protected: true}
+- {from: 68, to: 67, weight: -1.1967159490067132, protected: true}
+- {from: 69, to: 67, weight: 1.2093955898427264}
+- {from: 19, to: 68, weight: 0.9704538542920829, protected: true}
+- {from: 37, to: 68, weight: 2.863136914911035, protected: true}
+- {from: 65, to: 68, weight: 4.742830652155023, protected: true}
+- {from: 67, to: 68, weight: -1.655458060869277, protected: true}
+- {from: 2, to: 69, weight: -2.671856309996285}
+- {from: 3, to: 69, weight: 0.9454427658087434}
+- {from: 4, to: 69, weight: 1.5932852958847818}
+- {from: 5, to: 69, weight: -0.4848511784664832}
+- {from: 6, to: 69, weight: 0.05020287564508058}
+- {from: 10, to: 69, weight: 3.328515444677638}
+- {from: 11, to: 69, weight: 1.8660084758191053}
+- {from: 12, to: 69, weight: -0.2956538376898564}
+- {from: 13, to: 69, weight: 0.5107516317619551}
+- {from: 14, to: 69, weight: 0.5514738142692719}
+- {from: 15, to: 69, weight: -0.6187071170524613}
+- {from: 16, to: 69, weight: 2.710501389531304}
+- {from: 21, to: 69, weight: -0.5089119650050974}
+- {from: 22, to: 69, weight: 0.720318011329248}
+- {from: 1, to: 70, weight: -0.4239390163694011}
+- {from: 3, to: 70, weight: -0.913314017737219}
+- {from: 4, to: 70, weight: -1.2351820703132326}
+- {from: 6, to: 70, weight: 0.9691614784633097}
+- {from: 7, to: 70, weight: 1.0874461431977465}
+- {from: 9, to: 70, weight: 0.9075701919682017}
+- {from: 10, to: 70, weight: 0.18795386284466942}
+- {from: 12, to: 70, weight: 0.39430384606887336}
+- {from: 14, to: 70, weight: -2.641872539310211}
+- {from: 15, to: 70, weight: 0.13148562138479325}
+- {from: 16, to: 70, weight: -1.563861478633839}
+- {from: 21, to: 70, weight: 1.757300230307231}
+- {from: 22, to: 70, weight: -0.6348667767160927}
+- {from: 24, to: 70, weight: -0.24798102081816042}
+- {from: 21, to: 71, weight: -0.2723723382979202, protected: true}
+- {from: 22, to: 71, weight: -0.4580101283787126, protected: true}
+- {from: 23, to: 71, weight: 3.5801983693963058, protected: true}
+- {from: 41, to: 71, weight: 2.548254872054005, protected: true}
+- {from: 42, to: 71, weight: 0.49987563292938, protected: true}
+- {from: 72, to: 71, weight: 1.100807399879597, protected: true}
+- {from: 73, to: 71, weight: 0.6956036444890805, protected: true}
+- {from: 75, to: 71, weight: 0.8098440953823087}
+- {from: 76, to: 71, weight: 0.857097287672315}
+- {from: 21, to: 72, weight: -1.4949626837867223, protected: true}
+- {from: 22, to: 72, weight: 0.2994168233910754, protected: true}
+- {from: 23, to: 72, weight: -0.7584859199857629, protected: true}
+- {from: 41, to: 72, weight: -1.2348040908249316, protected: true}
+- {from: 71, to: 72, weight: -1.6664972476103053, protected: true}
+- {from: 73, to: 72, weight: -0.509062896374797, protected: true}
+- {from: 74, to: 72, weight: 0.696886161459343, protected: true}
+- {from: 75, to: 72, weight: -1.316737535787802}
+- {from: 76, to: 72, weight: -0.2841833100259993}
+- {from: 22, to: 73, weight: -0.2686683873226098, protected: true}
+- {from: 24, to: 73, weight: 0.8815192844228766, protected: true}
+- {from: 40, to: 73, weight: 1.6791309140503432, protected: true}
+- {from: 41, to: 73, weight: 0.275208353614922, protected: true}
+- {from: 42, to: 73, weight: -3.8403601386972674, protected: true}
+- {from: 71, to: 73, weight: -1.3664458698579856, protected: true}
+- {from: 72, to: 73, weight: -0.7395949477494126, protected: true}
+- {from: 76, to: 73, weight: 2.7601742677721974}
+- {from: 22, to: 74, weight: 0.9908747186772922, protected: true}
+- {from: 23, to: 74, weight: -2.5452901991423658, protected: true}
+- {from: 41, to: 74, weight: -3.3556419779158393, protected: true}
+- {from: 42, to: 74, weight: -0.9431573646760577, protected: true}
+- {from: 73, to: 74, weight: -0.5444116202929321, protected: true}
+- {from: 74, to: 74, weight: 2.066039848426584, protected: true}
+- {from: 76, to: 74, weight: -1.5299111828492176}
+- {from: 2, to: 75, weight: 0.4929720929020105}
+- {from: 3, to: 75, weight: 0.06352659279761427}
+- {from: 5, to: 75, weight: -0.20184830088010158}
+- {from: 6, to: 75, weight: 1.008791193125306}
+- {from: 8, to: 75, weight: 1.3993490604560634}
+- {from: 11, to: 75, weight: -2.5597913272404442}
+- {from: 12, to: 75, weight: 0.8814345583928468}
+- {from: 15, to: 75, weight: -0.5557305351637467}
+- {from: 16, to: 75, weight: 0.5165221419749234}
+- {from: 19, to: 75, weight: 0.3089639577163671}
+- {from: 20, to: 75, weight: 2.080119417617351}
+- {from: 1, to: 76, weight: -1.5955906701681342}
+- {from: 2, to: 76, weight: 0.12108971621772191}
+- {from: 3, to: 76, weight: -1.5673424325034393}
+- {from: 4, to: 76, weight: -1.311455664173946}
+- {from: 5, to: 76, weight: -0.29475543530597736}
+- {from: 6, to: 76, weight: -2.587107366232119}
+- {from: 7, to: 76, weight: -0.729945671410734}
+- {from: 8, to: 76, weight: 0.3268324745158381}
+- {from: 9, to: 76, weight: -0.11625775379279774}
+- {from: 10, to: 76, weight: -0.8115553979997453}
+- {from: 11, to: 76, weight: -0.1784780268018359}
+- {from: 12, to: 76, weight: -0.05097938458557005}
+- {from: 15, to: 76, weight: -0.3272376767216548}
+- {from: 18, to: 76, weight: 0.40315459398786013}
