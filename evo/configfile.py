@@ -210,6 +210,12 @@ def _seeds(value: Any, base_dir: Path | None) -> tuple[SeedRef, ...]:
                 raise InputError(f"item {index}: expected {{net: NAME_OR_FILE, params: {{...}}}}")
             if not isinstance(frozen, bool):
                 raise InputError(f"item {index}: frozen: expected true or false, got {frozen!r}")
+        elif isinstance(item, dict) and "net" in item:
+            unknown = sorted(str(k) for k in set(item) - SEED_KEYS)[0]
+            raise InputError(
+                f"item {index}: unknown key {unknown!r}{suggest(unknown, sorted(SEED_KEYS))}; "
+                f"a seed takes {', '.join(sorted(SEED_KEYS))}"
+            )
         else:
             raise InputError(
                 f"item {index}: expected 'seed:NAME', a net file or "

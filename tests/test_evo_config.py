@@ -83,6 +83,10 @@ def test_fitness_weights_may_be_schedules():
         ),
         ("seed: {0: 1}", "seed", "expected an integer"),
         ("population: {min_size: 50, max_size: 10}", "population.min_size", "exceeds"),
+        ("seeds: [{net: seed:empty, frozn: true}]", "seeds", "did you mean 'frozen'"),
+        ("seeds: [{net: seed:empty, frozen: 1}]", "seeds", "true or false"),
+        ("world_options: {rail_clearence: -0.04}", "world_options", "rail_clearance"),
+        ("world_options: [ground]", "world_options", "expected a mapping"),
     ],
 )
 def test_bad_values_name_file_line_key_and_expectation(tmp_path, text, key, expected):
