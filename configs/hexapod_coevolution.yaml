@@ -2,18 +2,18 @@
 # four populations evolve in parallel; each evaluation assembles one fore, middle and
 # hind leg net (copied to both sides) and one coupling net into a hexapod net.
 #   ens3 evolve configs/hexapod_coevolution.yaml --jobs 2
-# About 40 teams per generation of ~0.6 s each (150 steps): ~15 s per generation on 2 cores.
+# About 40 teams x 2 trials per generation of ~0.6 s each (150 steps): ~30 s per generation
+# on 2 idle cores.
 world: hexapod
 scenarios: [flat]
 steps: 150                   # net updates per trial after the warm-up (10 Hz: 15 s)
 warmup: 20
-trials: 1
+trials: 2                    # one trial per team was too noisy to select on
 noise: 0.02
 seed: 1
 generations: 25
 fitness:
-  forward_distance: 1.0
-  body_height: 3.0           # reward holding the body up, not dragging it
+  carried_distance: 1.0      # distance made while the legs carry the body (dragging earns ~15 %)
   smooth_oscillation: 0.02   # a little reward for large, smooth joint movements
 population:
   size: 10                   # per population
@@ -32,5 +32,5 @@ coevolution:
   middle: [seed:stick-insect, seed:empty]
   hind: [seed:stick-insect, seed:empty]
   coupling: [seed:coupling-none, seed:coupling-ipsilateral]
-  coupling_mode: ipsilateral  # only neighbours on the same side (R1-R2, R2-R3, L1-L2, L2-L3)
+  coupling_mode: any         # contralateral copies start in phase: only 'any' can split them
   partners: best              # each member with the other populations' last best
