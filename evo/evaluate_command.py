@@ -103,16 +103,12 @@ def evaluate_command(args: argparse.Namespace) -> int:
 
 
 def parse_weights(items: list[str]) -> dict[str, float] | None:
-    """``TERM=WEIGHT`` strings as a weight mapping (None: the world's default weights)."""
+    """``--fitness TERM=WEIGHT`` strings as a weight mapping (None: the world's defaults)."""
     from nets.errors import InputError
+    from nets.seeds import parse_params
 
-    weights: dict[str, float] = {}
-    for item in items:
-        term, sep, text = item.partition("=")
-        try:
-            weights[term.strip()] = float(text)
-        except ValueError:
-            sep = ""
-        if not sep or not term.strip():
-            raise InputError(f"--fitness {item!r}: expected TERM=WEIGHT, e.g. carried_distance=1")
-    return weights or None
+    weights = parse_params(items, flag="--fitness")
+    for term, weight in weights.items():
+        if isinstance(weight, bool) or not isinstance(weight, (int, float)):
+            raise InputError(f"--fitness {term}: expected a number as weight, got {weight!r}")
+    return {term: float(weight) for term, weight in weights.items()} or None

@@ -7,9 +7,8 @@ import typing
 from collections.abc import Iterable, Mapping
 from typing import Any
 
-import yaml
-
 from nets.errors import InputError, suggest
+from nets.seeds import parse_params
 from sim.world import WorldOptions
 
 
@@ -44,15 +43,5 @@ def check_world_options(options: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def parse_world_options(items: Iterable[str]) -> dict[str, Any]:
-    """``KEY=VALUE`` strings (command line) as checked world options; values read as YAML
-    scalars (``-0.04``, ``soft``, ``true``)."""
-    options: dict[str, Any] = {}
-    for item in items:
-        key, sep, text = item.partition("=")
-        if not sep or not key:
-            raise InputError(f"--world-option {item!r}: expected KEY=VALUE, e.g. ground=soft")
-        try:
-            options[key.strip()] = yaml.safe_load(text)
-        except yaml.YAMLError:
-            options[key.strip()] = text
-    return check_world_options(options)
+    """``--world-option KEY=VALUE`` strings as checked world options."""
+    return check_world_options(parse_params(list(items), flag="--world-option"))

@@ -91,4 +91,4 @@ def test_cli_fitness_weights_and_world_options_change_the_scores(cli, tmp_path):
     # on the low stop the body rests well below standing height: little is carried
     assert carried_low < 0.5 * distance
     bad = cli("evaluate", "seed:empty", "--world", "rail:hind", "--fitness", "carried_distance")
-    assert bad.returncode == 2 and "TERM=WEIGHT" in bad.stderr
+    assert bad.returncode == 2 and "--fitness expects key=value" in bad.stderr

@@ -70,5 +70,5 @@ def test_bad_world_options_name_the_option():
         "rail_clearance": -0.04,
         "ground": "soft",
     }
-    with pytest.raises(InputError, match="KEY=VALUE"):
+    with pytest.raises(InputError, match="--world-option expects key=value"):
         parse_world_options(["ground"])

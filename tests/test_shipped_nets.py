@@ -32,19 +32,27 @@ def test_shipped_net_walks_its_world_forward_on_flat_ground(name, world, steps):
     assert result.forward_distance > 0.1
 
 
-def test_coevolved_hexapod_carries_its_body_and_outwalks_the_uncoupled_rail_legs():
-    """The rail legs assembled without coupling drag the body (it sinks to the ground);
-    the co-evolved team carries it and walks farther (issue 5's must-show, as physics)."""
+def hexapod_pairs(name: str):
+    """(uncoupled rail legs, shipped hexapod net ``name``) trial results for seeds 0 and 1:
+    the rail legs assembled without coupling as the baseline."""
     from nets import seed_net
     from nets.connector import assemble
 
     rail_legs = [load_net(NETS / f"{leg}.yaml") for leg in ("fore", "middle", "hind")]
     uncoupled = assemble(*rail_legs, seed_net("coupling-none"))
-    coevolved = load_net(NETS / "hexapod_coevolved.yaml")
+    team = load_net(NETS / f"{name}.yaml")
     world = make_world("hexapod")
     for seed in (0, 1):
-        plain = run_trial(uncoupled, world, load_scenario("flat"), 200, seed, warmup=20)
-        team = run_trial(coevolved, world, load_scenario("flat"), 200, seed, warmup=20)
+        yield tuple(
+            run_trial(net, world, load_scenario("flat"), 200, seed, warmup=20)
+            for net in (uncoupled, team)
+        )
+
+
+def test_coevolved_hexapod_carries_its_body_and_outwalks_the_uncoupled_rail_legs():
+    """The rail legs assembled without coupling drag the body (it sinks to the ground);
+    the co-evolved team carries it and walks farther (issue 5's must-show, as physics)."""
+    for plain, team in hexapod_pairs("hexapod_coevolved"):
         assert plain.fallen and plain.support < 0.5
         assert not team.fallen and team.support > 0.75
         assert team.forward_distance > plain.forward_distance + 0.05
@@ -54,16 +62,7 @@ def test_coevolved_hexapod_carries_its_body_and_outwalks_the_uncoupled_rail_legs
 def test_rail_legs_unchanged_but_coupled_carry_the_body_the_uncoupled_ones_drop():
     """Only the coupling (and the legs' interface weights) evolved, the legs are the rail
     ones: the coupling alone keeps the body up and multiplies the distance carried."""
-    from nets import seed_net
-    from nets.connector import assemble
-
-    rail_legs = [load_net(NETS / f"{leg}.yaml") for leg in ("fore", "middle", "hind")]
-    uncoupled = assemble(*rail_legs, seed_net("coupling-none"))
-    coupled = load_net(NETS / "hexapod_coupled_rail_legs.yaml")
-    world = make_world("hexapod")
-    for seed in (0, 1):
-        plain = run_trial(uncoupled, world, load_scenario("flat"), 200, seed, warmup=20)
-        team = run_trial(coupled, world, load_scenario("flat"), 200, seed, warmup=20)
+    for plain, team in hexapod_pairs("hexapod_coupled_rail_legs"):
         assert plain.fallen and not team.fallen
         assert team.support > 0.55 > 0.5 > plain.support
         assert team.forward_distance > 0.2

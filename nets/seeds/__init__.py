@@ -111,15 +111,16 @@ def seed_net(name: str, **params: Any) -> Net:
     return spec.build(**params)
 
 
-def parse_params(pairs: list[str] | None) -> dict[str, Any]:
-    """Turn CLI ``key=value`` strings into a dict; values are read as YAML scalars."""
+def parse_params(pairs: list[str] | None, flag: str = "--param") -> dict[str, Any]:
+    """Turn CLI ``key=value`` strings (of option ``flag``) into a dict; values are read as
+    YAML scalars (``-0.04``, ``soft``, ``true``)."""
     import yaml
 
     params: dict[str, Any] = {}
     for pair in pairs or []:
         key, sep, text = pair.partition("=")
         if not sep or not key.strip():
-            raise InputError(f"--param expects key=value, got {pair!r}")
+            raise InputError(f"{flag} expects key=value, got {pair!r}")
         try:
             params[key.strip()] = yaml.safe_load(text)
         except yaml.YAMLError:
