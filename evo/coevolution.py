@@ -39,7 +39,7 @@ from evo.config import Restrictions, RunConfig
 from evo.control import control_text
 from evo.evaluate import TrialReport, fitness_of
 from evo.population import Individual, initial_population, reproduce, selection_rng
-from evo.run import Evolution
+from evo.run import Evolution, lineage_row
 from evo.selection import select
 from evo.setup import Prepared
 from evo.store import LINEAGE_COLUMNS, LOG_COLUMNS, RunState, RunStore
@@ -283,15 +283,7 @@ class Coevolution(Evolution):
     def lineage(self, generation: int) -> list[dict]:
         """Lineage rows of every population's members born in ``generation``."""
         return [
-            {
-                "population": name,
-                "id": ind.id,
-                "parent": ind.parent,
-                "born": ind.born,
-                "hidden": ind.net.size[0],
-                "synapses": ind.net.size[1],
-                "fitness": ind.fitness,
-            }
+            {"population": name, **lineage_row(ind)}
             for name in POPULATIONS
             for ind in self.state.populations[name]
             if ind.born == generation

@@ -268,18 +268,7 @@ class Evolution:
 
     def lineage(self, generation: int) -> list[dict]:
         """Lineage rows of the individuals born in ``generation``."""
-        return [
-            {
-                "id": ind.id,
-                "parent": ind.parent,
-                "born": ind.born,
-                "hidden": ind.net.size[0],
-                "synapses": ind.net.size[1],
-                "fitness": ind.fitness,
-            }
-            for ind in self.state.population
-            if ind.born == generation
-        ]
+        return [lineage_row(ind) for ind in self.state.population if ind.born == generation]
 
     def write_logs(self) -> None:
         """log.csv, lineage.csv and events.log from the run state."""
@@ -327,6 +316,18 @@ class Evolution:
             write_replay(self.store, self.state)
         except KeyboardInterrupt:
             self.echo("ens3: replay skipped")
+
+
+def lineage_row(ind: Individual) -> dict:
+    """One lineage.csv row: who an individual is, whose child, its size and fitness."""
+    return {
+        "id": ind.id,
+        "parent": ind.parent,
+        "born": ind.born,
+        "hidden": ind.net.size[0],
+        "synapses": ind.net.size[1],
+        "fitness": ind.fitness,
+    }
 
 
 def best_individual(state: RunState) -> Individual | None:

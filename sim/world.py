@@ -16,7 +16,10 @@ for every trial). Its surface is what the executor drives:
 from __future__ import annotations
 
 import os
+import typing
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 
@@ -661,20 +664,51 @@ def parse_world_name(name: str) -> tuple[str, str]:
     )
 
 
+def check_world_options(options: Mapping[str, Any], *, gui: bool = False) -> dict[str, Any]:
+    """World options checked against :class:`WorldOptions`: known names, values of the
+    field's type, a known ground (InputError naming the option otherwise). ``gui`` is
+    allowed only when asked for: runs and evaluations are headless."""
+    types = typing.get_type_hints(WorldOptions)
+    allowed = [name for name in types if gui or name != "gui"]
+    out: dict[str, Any] = {}
+    for name, value in options.items():
+        name = str(name)
+        if name not in allowed:
+            raise InputError(
+                f"unknown world option {name!r}{suggest(name, allowed)}; "
+                f"expected one of {', '.join(allowed)}"
+            )
+        kind = types[name]
+        number = isinstance(value, (int, float)) and not isinstance(value, bool)
+        if value is None and kind == float | None:
+            out[name] = None
+        elif kind is int and number and float(value).is_integer():
+            out[name] = int(value)
+        elif kind in (float, float | None) and number:
+            out[name] = float(value)
+        elif kind is bool and isinstance(value, bool):
+            out[name] = value
+        elif kind is str and isinstance(value, str):
+            out[name] = value
+        else:
+            expected = {bool: "true or false", str: "text", int: "an integer"}.get(kind, "a number")
+            raise InputError(f"world option {name}: expected {expected}, got {value!r}")
+    ground = out.get("ground", WorldOptions.ground)
+    if ground not in GROUNDS:
+        raise InputError(
+            f"world option ground: unknown ground {ground!r}{suggest(ground, GROUNDS)}; "
+            f"expected one of {', '.join(GROUNDS)}"
+        )
+    return out
+
+
 def make_world(name: str, *, morphology: str | None = None, **options) -> World:
     """Build a world by name: ``rail:fore|middle|hind``, ``hexapod`` or ``hexapod:MORPH``,
     optionally with ``+vaam`` (the option ``vaam=True``).
 
     Keyword options are :class:`WorldOptions` fields; an unknown one is an InputError.
     """
-    fields = WorldOptions.__dataclass_fields__
-    for key in options:
-        if key not in fields:
-            raise InputError(
-                f"unknown world option{suggest(key, list(fields))}; "
-                f"expected one of {', '.join(fields)}",
-                key=key,
-            )
+    options = check_world_options(options, gui=True)
     name, _, suffix = str(name).partition("+")
     for flag in filter(None, suffix.split("+")):
         if flag != "vaam":
@@ -684,12 +718,6 @@ def make_world(name: str, *, morphology: str | None = None, **options) -> World:
             )
         options["vaam"] = True
     world_options = replace(WorldOptions(), **options)
-    if world_options.ground not in GROUNDS:
-        raise InputError(
-            f"unknown ground {world_options.ground!r}{suggest(world_options.ground, GROUNDS)}; "
-            f"expected one of {', '.join(GROUNDS)}",
-            key="ground",
-        )
     if world_options.gui and not has_display():
         raise InputError(
             "--gui needs a display, and none was found (DISPLAY is not set); "

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -34,6 +35,13 @@ def log_without_seconds(run_dir) -> list[dict[str, str]]:
     for row in rows:
         row.pop("seconds")
     return rows
+
+
+def assert_same_run(a, b, files=("best.yaml",)) -> None:
+    """Two run directories hold the same run: the same log (wall time aside) and files."""
+    assert log_without_seconds(a) == log_without_seconds(b)
+    for name in files:
+        assert (Path(a) / name).read_text() == (Path(b) / name).read_text(), name
 
 
 def start_evolve(config_path, out, *, capture: bool = False) -> subprocess.Popen:

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import kill_and_resume, log_without_seconds
+from conftest import assert_same_run, kill_and_resume, log_without_seconds
 
 from evo.api import evolve, resume, run_status
 from evo.coevolution import CoevolutionState
@@ -144,9 +144,9 @@ def test_same_seed_same_coevolution_and_other_seed_other_one(tmp_path):
 def test_one_and_two_workers_give_identical_coevolutions(tmp_path):
     evolve(config(tmp_path, generations=3, partners="random"), tmp_path / "one", jobs=1)
     evolve(config(tmp_path, generations=3, partners="random"), tmp_path / "two", jobs=2)
-    assert log_without_seconds(tmp_path / "one") == log_without_seconds(tmp_path / "two")
-    for name in ("best.yaml", "best-coupling.yaml", "best-fore.yaml"):
-        assert (tmp_path / "one" / name).read_text() == (tmp_path / "two" / name).read_text()
+    assert_same_run(
+        tmp_path / "one", tmp_path / "two", ("best.yaml", "best-coupling.yaml", "best-fore.yaml")
+    )
 
 
 def test_resumed_coevolution_continues_to_the_same_result(tmp_path):
@@ -154,9 +154,9 @@ def test_resumed_coevolution_continues_to_the_same_result(tmp_path):
     evolve(config(tmp_path, generations=6), tmp_path / "part", overrides={"generations": 3})
     state = resume(tmp_path / "part", generations=6)
     assert isinstance(state, CoevolutionState) and state.generation == 5
-    assert log_without_seconds(tmp_path / "full") == log_without_seconds(tmp_path / "part")
-    for name in ("best.yaml", "best-hind.yaml", "lineage.csv"):
-        assert (tmp_path / "full" / name).read_text() == (tmp_path / "part" / name).read_text()
+    assert_same_run(
+        tmp_path / "full", tmp_path / "part", ("best.yaml", "best-hind.yaml", "lineage.csv")
+    )
 
 
 @pytest.mark.slow
@@ -167,8 +167,7 @@ def test_coevolution_killed_with_sigkill_and_resumed_matches_uninterrupted_run(t
     out = tmp_path / "killed"
     result = kill_and_resume(path, out, after=2, generations=generations)
     assert result.returncode == 0, result.stderr
-    assert log_without_seconds(tmp_path / "full") == log_without_seconds(out)
-    assert (tmp_path / "full" / "best.yaml").read_text() == (out / "best.yaml").read_text()
+    assert_same_run(tmp_path / "full", out)
 
 
 def test_control_yaml_switches_partner_choice_at_the_next_generation(tmp_path):

@@ -87,6 +87,8 @@ def test_fitness_weights_may_be_schedules():
         ("seeds: [{net: seed:empty, frozen: 1}]", "seeds", "true or false"),
         ("world_options: {rail_clearence: -0.04}", "world_options", "rail_clearance"),
         ("world_options: [ground]", "world_options", "expected a mapping"),
+        ("world_options: {ground: mud}", "world_options", "unknown ground 'mud'"),
+        ("world_options: {solver_iterations: 2.5}", "world_options", "an integer"),
     ],
 )
 def test_bad_values_name_file_line_key_and_expectation(tmp_path, text, key, expected):

@@ -4,7 +4,13 @@ import signal
 
 import numpy as np
 import pytest
-from conftest import kill_and_resume, log_without_seconds, start_evolve, wait_for_generations
+from conftest import (
+    assert_same_run,
+    kill_and_resume,
+    log_without_seconds,
+    start_evolve,
+    wait_for_generations,
+)
 
 from evo.api import evolve, resume, run_status
 from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, run_job
@@ -94,10 +100,7 @@ def test_same_seed_same_run_and_other_seed_other_run(tmp_path):
 def test_one_and_two_loky_workers_give_identical_results(tmp_path):
     evolve(config(tmp_path, generations=3), tmp_path / "one", jobs=1)
     evolve(config(tmp_path, generations=3), tmp_path / "two", jobs=2)
-    assert log_without_seconds(tmp_path / "one") == log_without_seconds(tmp_path / "two")
-    assert (tmp_path / "one" / "best.yaml").read_text() == (
-        tmp_path / "two" / "best.yaml"
-    ).read_text()
+    assert_same_run(tmp_path / "one", tmp_path / "two")
 
 
 def test_dask_backend_on_a_local_cluster_gives_identical_results(tmp_path):
@@ -120,10 +123,7 @@ def test_resume_continues_to_the_same_result(tmp_path):
     evolve(config(tmp_path, generations=6), tmp_path / "full")
     evolve(config(tmp_path, generations=6), tmp_path / "part", overrides={"generations": 3})
     resume(tmp_path / "part", generations=6)
-    assert log_without_seconds(tmp_path / "full") == log_without_seconds(tmp_path / "part")
-    assert (tmp_path / "full" / "best.yaml").read_text() == (
-        tmp_path / "part" / "best.yaml"
-    ).read_text()
+    assert_same_run(tmp_path / "full", tmp_path / "part")
     assert "resumed after generation 2" in (tmp_path / "part" / "events.log").read_text()
 
 
@@ -134,8 +134,7 @@ def test_run_killed_with_sigkill_and_resumed_matches_uninterrupted_run(tmp_path)
     out = tmp_path / "killed"
     result = kill_and_resume(path, out, after=3, generations=generations)
     assert result.returncode == 0, result.stderr
-    assert log_without_seconds(tmp_path / "full") == log_without_seconds(out)
-    assert (tmp_path / "full" / "best.yaml").read_text() == (out / "best.yaml").read_text()
+    assert_same_run(tmp_path / "full", out)
 
 
 def test_control_yaml_changes_apply_at_next_generation_and_are_logged(tmp_path):
