@@ -155,10 +155,19 @@ def test_learnt_ctr_stiffness_is_lower_on_loose_gravel_than_on_hard_ground(vaam_
 
 
 def test_learnt_ctr_stiffness_is_higher_on_elastic_soft_ground(vaam_trials):
-    """Not the paper's finding, a property of this model: on elastic ground the body rides
-    1.2 cm lower, the swinging feet meet the ground before the TC command turns, so the
-    feet are loaded earlier in the learner's stance window and the error is larger."""
+    """Not the paper's finding (it reports no stiffness on its sponge), a property of eq. 11
+    with a saturating foot sensor: on rigid ground the statically indeterminate stance legs
+    hand the load from foot to foot (with or without the VAAM), so a stance foot reads
+    almost nothing for much of the learner's window and F_ext - Fp is more negative. The
+    elastic ground (the body rides 1.2 cm lower) keeps every stance foot loaded. The mean
+    raw force over the window is the same on both grounds (the weight)."""
     hard, soft = (_stance_stiffness(vaam_trials[g]) for g in ("hard", "soft"))
     assert soft - hard > 1.0, (hard, soft)
     z = {g: vaam_trials[g].trace.body_position[200:, 2].mean() for g in ("hard", "soft")}
     assert z["hard"] - z["soft"] > 0.008
+    unloaded = {}
+    for ground in ("hard", "soft"):
+        trace = vaam_trials[ground].trace
+        window = trace.vaam_stance[200:]
+        unloaded[ground] = float((trace.foot_force[200:][window] < 0.25).mean())
+    assert unloaded["hard"] > 0.15 and unloaded["hard"] > 3 * unloaded["soft"], unloaded
