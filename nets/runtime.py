@@ -57,6 +57,10 @@ class CompiledNet:
         layout = pack(net)
         self._layout = layout
         self._floats, self._ints = layout.floats, layout.ints
+        self.buffers = (layout.floats, layout.ints)
+        """The packed state :func:`nets.kernel.step_net` reads and writes, for compiled
+        callers that step the net themselves (``sim.control``); keep the arrays, they are
+        the net's state."""
         self.input_index = layout.ints_of(INPUTS, len(net.inputs)).astype(np.intp)
         self.output_index = layout.ints_of(OUTPUTS, len(net.outputs)).astype(np.intp)
         self.bias = layout.floats_of(BIAS, n).copy()

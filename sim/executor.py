@@ -210,32 +210,26 @@ def _loop(
 ) -> None:
     steps, warmup = result.steps, result.warmup
     lowest = world.terrain.lowest - BELOW_GROUND  # type: ignore[union-attr]
-    body, velocities, joints = world.body_position, world.joint_velocities, world.joint_state
+    body, joints = world.body_position, world.joint_state
     contacts, feet_z = world.foot_contacts, world.feet_z
-    log = TrialLog(steps, world.n_motors, world.n_motors, len(world.legs))
+    log = TrialLog(
+        steps,
+        world.n_motors,
+        world.n_motors,
+        len(world.legs),
+        max_velocity=MAX_JOINT_VELOCITY,
+        lowest=lowest,
+    )
     log.start(body)
-    # row copies only (the sums come at the end): a numpy call per row and step
-    log_joints, log_motors, log_contacts, log_body = log.joints, log.motors, log.contacts, log.body
-    step_net, sense, act, advance = compiled.step, world.sense, world.act, world.step
-    fast = (0.99 * MAX_JOINT_VELOCITY) ** 2
+    update, advance, keep = world.update, world.step, log.keep
     logged = 0
     for t in range(steps):
-        motors = step_net(sense())
-        act(motors)
+        motors = update(compiled)  # sense -> net step -> act, one compiled call and a servo call
         advance(physics_steps)
-        # one dot product clears every joint at once (NaN fails it); the exact test after
-        if not (
-            (velocities @ velocities < fast or np.abs(velocities).max() < MAX_JOINT_VELOCITY)
-            and body[2] > lowest
-            and feet_z.min() > lowest
-        ):
+        if not keep(t, joints, motors, contacts, body, feet_z):  # a blown-up step is not kept
             result.failed = True
             result.failure = _failure(world, lowest)
             break
-        log_joints[t] = joints
-        log_motors[t] = motors
-        log_contacts[t] = contacts
-        log_body[t] = body
         logged = t + 1
         if trace is not None:
             trace.record(t, world, compiled, motors)

@@ -11,9 +11,9 @@ feet's rays are cast in one ``rayTestBatch`` call per net step.
 from __future__ import annotations
 
 import math
-from bisect import bisect_right
 from collections.abc import Sequence
 
+import numba
 import numpy as np
 
 from sim._pybullet import pybullet as p
@@ -45,20 +45,22 @@ def cone_directions(opening: float, rings: int = 1, per_ring: int = 6) -> np.nda
     return np.array(directions)
 
 
-def quaternions_to_matrices(quaternions: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
-    """(n, 4) xyzw quaternions -> (n, 3, 3) rotation matrices."""
-    x, y, z, w = quaternions.T
-    m = np.empty((len(quaternions), 3, 3)) if out is None else out
-    m[:, 0, 0] = 1 - 2 * (y * y + z * z)
-    m[:, 0, 1] = 2 * (x * y - z * w)
-    m[:, 0, 2] = 2 * (x * z + y * w)
-    m[:, 1, 0] = 2 * (x * y + z * w)
-    m[:, 1, 1] = 1 - 2 * (x * x + z * z)
-    m[:, 1, 2] = 2 * (y * z - x * w)
-    m[:, 2, 0] = 2 * (x * z - y * w)
-    m[:, 2, 1] = 2 * (y * z + x * w)
-    m[:, 2, 2] = 1 - 2 * (x * x + y * y)
-    return m
+@numba.njit(cache=True, error_model="numpy")
+def rotation_matrix(qx: float, qy: float, qz: float, qw: float) -> tuple[float, ...]:
+    """Row-major rotation matrix of an xyzw quaternion, in Bullet's arithmetic
+    (``b3Matrix3x3::setRotation``, which ``getMatrixFromQuaternion`` runs): the same bits
+    as that call, for any quaternion, normalised or not."""
+    d = qx * qx + qy * qy + qz * qz + qw * qw
+    s = 2.0 / d
+    xs, ys, zs = qx * s, qy * s, qz * s
+    wx, wy, wz = qw * xs, qw * ys, qw * zs
+    xx, xy, xz = qx * xs, qx * ys, qx * zs
+    yy, yz, zz = qy * ys, qy * zs, qz * zs
+    return (
+        1.0 - (yy + zz), xy - wz, xz + wy,
+        xy + wz, 1.0 - (xx + zz), yz - wx,
+        xz - wy, yz + wx, 1.0 - (xx + yy),
+    )  # fmt: skip
 
 
 class FootSensors:
@@ -71,11 +73,12 @@ class FootSensors:
     near other terrain bodies cast their rays (Bullet's ray test against boxes is an
     iterative convex cast, not worth imitating).
 
-    The fan is turned into world axes in plain float arithmetic, in a fixed order: a numpy
-    matrix product goes through BLAS, whose rounding depends on the CPU's kernel (FMA or
-    not: OpenBLAS' Haswell and Sandybridge kernels give different bits), so readings, and
-    trials, would differ between machines; it also cost 7 us per net step, cold after
-    stepSimulation, on one foot."""
+    The work on the link frames (rotation matrices, cap centres, the fan in world axes, the
+    plane readings) is one compiled call, :func:`_read_feet`, in plain float arithmetic in
+    a fixed order: a numpy matrix product would go through BLAS, whose rounding depends on
+    the CPU's kernel (FMA or not: OpenBLAS' Haswell and Sandybridge kernels give different
+    bits), so readings, and trials, would differ between machines. In Python the same work
+    cost 8 us per net step on one foot and 45 us on six, cold after stepSimulation."""
 
     def __init__(self, client: int, morph: Morphology, n_feet: int) -> None:
         self.client = client
@@ -90,11 +93,16 @@ class FootSensors:
         self.n_rays = len(self.directions)
         self._offset = float(self.centre[2])
         """z of the cap centre in the tibia frame (the centre lies on the tibia's axis)."""
-        self._rays = [tuple(ray) for ray in (self.directions * self.length).tolist()]
+        self._rays = self.directions * self.length
         """Every ray scaled to its length, in the tibia frame."""
         self._scale = self.length / self.range
         # rays whose end lies this close (ul) above the lowest end may be the nearest hit
         self._tie = 1e-9 * self.length
+        # per foot, written by _read_feet: cap centre, rotation matrix, whether to cast
+        self._centres = np.zeros((n_feet, 3))
+        self._matrices = np.zeros((n_feet, 9))
+        self._cast_feet = np.zeros(n_feet, dtype=np.bool_)
+        self._ends = np.zeros((n_feet, self.n_rays, 3))
         self.set_terrain(0.0, float("inf"), [])
 
     def set_terrain(
@@ -115,88 +123,42 @@ class FootSensors:
                 zones[-1][1] = max(zones[-1][1], end)
             else:
                 zones.append([start, end])
-        self._zone_starts = [zone[0] for zone in zones]
-        self._zone_ends = [zone[1] for zone in zones]
+        self._zones = np.array(zones, dtype=float).reshape(-1, 2).T.copy()
+        """Row 0 the start, row 1 the end (x) of each zone where feet cast, sorted."""
 
-    def read(
-        self,
-        positions: Sequence[Sequence[float]],
-        matrices: Sequence[Sequence[float]],
-        out: np.ndarray,
-        *,
-        cast_all: bool = False,
-    ) -> None:
-        """Fill ``out`` with each foot's reading from tibia link frames: positions (x, y, z)
-        and row-major rotation matrices (9 numbers, as ``getMatrixFromQuaternion`` gives
-        them). A foot whose cap centre is more than the ray length above the terrain's top
-        reads 0 without casting (what the rays would give). ``cast_all`` casts every ray of
-        every foot (the reference the shortcuts must equal)."""
-        reach = float("inf") if cast_all else self._reach
-        offset = self._offset
-        cast: list[tuple[int, tuple[float, float, float], Sequence[float]]] = []
-        for foot, ((px, py, pz), matrix) in enumerate(zip(positions, matrices, strict=True)):
-            cz = pz + matrix[8] * offset
-            if not cz <= reach:
-                out[foot] = 0.0
-                continue
-            centre = (px + matrix[2] * offset, py + matrix[5] * offset, cz)
-            if cast_all or self._near_solid(centre[0]):
-                cast.append((foot, centre, matrix))
-                continue
-            reading = self._over_plane(centre, matrix)
-            if reading is None:
-                cast.append((foot, centre, matrix))
-            else:
-                out[foot] = reading
+    def read(self, frames: np.ndarray, out: np.ndarray, *, cast_all: bool = False) -> None:
+        """Fill ``out`` with each foot's reading from the tibia link frames ``frames``: one
+        row per foot, position (x, y, z) then orientation quaternion (x, y, z, w), as
+        ``getLinkStates`` gives them. A foot whose cap centre is more than the ray length
+        above the terrain's top reads 0 without casting (what the rays would give).
+        ``cast_all`` casts every ray of every foot (the reference the shortcuts must equal)."""
+        cast = _read_feet(
+            frames,
+            self._rays,
+            self._offset,
+            self._floor,
+            np.inf if cast_all else self._reach,
+            self._zones,
+            self._tie,
+            self._scale,
+            self.full,
+            cast_all,
+            out,
+            self._centres,
+            self._matrices,
+            self._cast_feet,
+        )
         if cast:
-            self._cast(cast, out)
+            self._cast(out)
 
-    def _near_solid(self, x: float) -> bool:
-        k = bisect_right(self._zone_starts, x) - 1
-        return k >= 0 and x <= self._zone_ends[k]
-
-    def _over_plane(
-        self, centre: tuple[float, float, float], matrix: Sequence[float]
-    ) -> float | None:
-        """The reading of a foot whose rays can meet only the plane, or None when its centre
-        lies exactly on the plane (then the rays are cast)."""
-        cz = centre[2]
-        floor = self._floor
-        _, _, _, _, _, _, m20, m21, m22 = matrix
-        drops = [m20 * x + m21 * y + m22 * z for x, y, z in self._rays]
-        height = cz - floor
-        # The ray that meets the plane first: from above, the one ending lowest; from below
-        # (a foot sunk deeper than its radius), the one ending highest. Near-ties are all
-        # computed exactly.
-        if height > 0.0:
-            lowest = min(drops)
-            if (cz + lowest) - floor > 0.0:
-                return 0.0  # even the lowest ray ends above the plane: every ray misses
-            tie = lowest + self._tie
-            rays = [ray for ray, drop in enumerate(drops) if drop <= tie]
-        elif height < 0.0:
-            highest = max(drops)
-            if (cz + highest) - floor < 0.0:
-                return 0.0  # even the highest ray ends below the plane: every ray misses
-            tie = highest - self._tie
-            rays = [ray for ray, drop in enumerate(drops) if drop >= tie]
-        else:
-            return None
-        fraction = 1.0
-        for ray in rays:
-            end = _ray_end(centre, matrix, self._rays[ray])
-            fraction = min(fraction, plane_hit_fraction(centre, end, floor))
-        closeness = (1.0 - fraction) * self._scale
-        return self.full * (closeness if closeness < 1.0 else 1.0)
-
-    def _cast(self, feet: list, out: np.ndarray) -> None:
-        """Cast the rays of ``feet`` (foot, cap centre, rotation matrix) in one call."""
+    def _cast(self, out: np.ndarray) -> None:
+        """Cast the rays of the feet :func:`_read_feet` marked, in one call."""
+        feet = np.flatnonzero(self._cast_feet)
         rays = self.n_rays
-        starts = [centre for _, centre, _ in feet for _ in range(rays)]
-        ends = [_ray_end(centre, matrix, ray) for _, centre, matrix in feet for ray in self._rays]
+        _ray_ends(self._centres, self._matrices, self._rays, self._ends)
         hits = p.rayTestBatch(
-            starts,
-            ends,
+            np.repeat(self._centres[feet], rays, axis=0).tolist(),
+            self._ends[feet].reshape(-1, 3).tolist(),
             collisionFilterMask=TERRAIN_GROUP,
             numThreads=1,  # 0 (all threads) measured slower at 42 rays: 46 vs 39 us
             physicsClientId=self.client,
@@ -205,20 +167,140 @@ class FootSensors:
         # the nearest ray of each foot gives its reading.
         fractions = [hit[2] for hit in hits]
         scale, full = self._scale, self.full
-        for k, (foot, _, _) in enumerate(feet):
+        for k, foot in enumerate(feet.tolist()):
             closeness = (1.0 - min(fractions[k * rays : (k + 1) * rays])) * scale
             out[foot] = full * (closeness if closeness < 1.0 else 1.0)
 
 
+CAST = -1.0
+"""What :func:`_over_plane` returns for a foot whose rays must be cast (readings are >= 0)."""
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _read_feet(
+    frames: np.ndarray,
+    rays: np.ndarray,
+    offset: float,
+    floor: float,
+    reach: float,
+    zones: np.ndarray,
+    tie: float,
+    scale: float,
+    full: float,
+    cast_all: bool,
+    out: np.ndarray,
+    centres: np.ndarray,
+    matrices: np.ndarray,
+    cast: np.ndarray,
+) -> int:
+    """Readings of the feet whose rays can meet only the plane; the others are marked in
+    ``cast`` (their count is returned). Writes each foot's cap centre and rotation matrix."""
+    n_cast = 0
+    for foot in range(frames.shape[0]):
+        px, py, pz, qx, qy, qz, qw = frames[foot]
+        matrix = rotation_matrix(qx, qy, qz, qw)
+        for k in range(9):
+            matrices[foot, k] = matrix[k]
+        cx = px + matrix[2] * offset
+        cy = py + matrix[5] * offset
+        cz = pz + matrix[8] * offset
+        centres[foot, 0], centres[foot, 1], centres[foot, 2] = cx, cy, cz
+        cast[foot] = False
+        if not cz <= reach:
+            out[foot] = 0.0
+            continue
+        reading = CAST
+        if not (cast_all or _near_solid(zones, cx)):
+            reading = _over_plane(cx, cy, cz, matrix, rays, floor, tie, scale, full)
+        if reading == CAST:
+            cast[foot] = True
+            n_cast += 1
+        else:
+            out[foot] = reading
+    return n_cast
+
+
+@numba.njit(cache=True, inline="always")
+def _near_solid(zones: np.ndarray, x: float) -> bool:
+    k = np.searchsorted(zones[0], x, side="right") - 1
+    return k >= 0 and x <= zones[1, k]
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _over_plane(
+    cx: float,
+    cy: float,
+    cz: float,
+    matrix: tuple[float, ...],
+    rays: np.ndarray,
+    floor: float,
+    tie: float,
+    scale: float,
+    full: float,
+) -> float:
+    """The reading of a foot whose rays can meet only the plane, or CAST when its centre
+    lies exactly on the plane (then the rays are cast)."""
+    m20, m21, m22 = matrix[6], matrix[7], matrix[8]
+    n = rays.shape[0]
+    drops = np.empty(n)
+    for ray in range(n):
+        drops[ray] = m20 * rays[ray, 0] + m21 * rays[ray, 1] + m22 * rays[ray, 2]
+    height = cz - floor
+    # The ray that meets the plane first: from above, the one ending lowest; from below
+    # (a foot sunk deeper than its radius), the one ending highest. Near-ties are all
+    # computed exactly.
+    if height > 0.0:
+        lowest = drops[0]
+        for ray in range(1, n):
+            if drops[ray] < lowest:
+                lowest = drops[ray]
+        if (cz + lowest) - floor > 0.0:
+            return 0.0  # even the lowest ray ends above the plane: every ray misses
+        limit, below = lowest + tie, True
+    elif height < 0.0:
+        highest = drops[0]
+        for ray in range(1, n):
+            if drops[ray] > highest:
+                highest = drops[ray]
+        if (cz + highest) - floor < 0.0:
+            return 0.0  # even the highest ray ends below the plane: every ray misses
+        limit, below = highest - tie, False
+    else:
+        return CAST
+    fraction = 1.0
+    for ray in range(n):
+        if (drops[ray] <= limit) if below else (drops[ray] >= limit):
+            ex, ey, ez = _ray_end(cx, cy, cz, matrix, rays[ray])
+            hit = plane_hit_fraction(cx, cy, cz, ex, ey, ez, floor)
+            if hit < fraction:
+                fraction = hit
+    closeness = (1.0 - fraction) * scale
+    return full * (closeness if closeness < 1.0 else 1.0)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _ray_ends(centres: np.ndarray, matrices: np.ndarray, rays: np.ndarray, out: np.ndarray) -> None:
+    """Where each foot's rays end in world axes, (feet, rays, 3): the cast rays."""
+    for foot in range(centres.shape[0]):
+        cx, cy, cz = centres[foot]
+        m = matrices[foot]
+        matrix = (m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8])
+        for ray in range(rays.shape[0]):
+            out[foot, ray, 0], out[foot, ray, 1], out[foot, ray, 2] = _ray_end(
+                cx, cy, cz, matrix, rays[ray]
+            )
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _ray_end(
-    centre: tuple[float, float, float], matrix: Sequence[float], ray: tuple[float, float, float]
+    cx: float, cy: float, cz: float, matrix: tuple[float, ...], ray: np.ndarray
 ) -> tuple[float, float, float]:
     """Where a ray (tibia frame) from the cap centre ends in world axes; the one formula
     both the cast and the computed readings use."""
     m00, m01, m02, m10, m11, m12, m20, m21, m22 = matrix
-    x, y, z = ray
+    x, y, z = ray[0], ray[1], ray[2]
     return (
-        centre[0] + (m00 * x + m01 * y + m02 * z),
-        centre[1] + (m10 * x + m11 * y + m12 * z),
-        centre[2] + (m20 * x + m21 * y + m22 * z),
+        cx + (m00 * x + m01 * y + m02 * z),
+        cy + (m10 * x + m11 * y + m12 * z),
+        cz + (m20 * x + m21 * y + m22 * z),
     )

@@ -1,4 +1,4 @@
-"""Bullet's ray-vs-plane hit fraction, reproduced bit for bit in Python floats.
+"""Bullet's ray-vs-plane hit fraction, reproduced bit for bit (compiled with numba).
 
 pybullet (double precision) casts a ray against a ``GEOM_PLANE`` body by building two
 triangles around the ray's bounding box and intersecting them (``btStaticPlaneShape::
@@ -8,21 +8,25 @@ that arithmetic that is not an exact zero is repeated here in the same order, so
 fraction is the one ``rayTestBatch`` returns (tests/test_sim_foot_sensor.py checks it
 against the real call over many rays). Casting costs about 2 us a ray through
 ``rayTestBatch``; this costs a fraction of that, and the foot sensor needs only the
-nearest ray of a fan.
+nearest ray of a fan. numba compiles plain IEEE double arithmetic in the order written
+(no fused multiply-add, no reordering), so the compiled function gives the same bits as
+the same formula in Python floats.
 """
 
 from __future__ import annotations
 
 import math
 
+import numba
 
+
+@numba.njit(cache=True, error_model="numpy")
 def plane_hit_fraction(
-    start: tuple[float, float, float], end: tuple[float, float, float], level: float
+    sx: float, sy: float, sz: float, ex: float, ey: float, ez: float, level: float
 ) -> float:
-    """Fraction along start -> end where the ray meets the plane z = ``level``, or 1.0 for
-    a miss (Bullet reports a miss as 1.0; a hit exactly at the end is a miss too)."""
-    sx, sy, sz = start
-    ex, ey, ez = end
+    """Fraction along start (sx, sy, sz) -> end (ex, ey, ez) where the ray meets the plane
+    z = ``level``, or 1.0 for a miss (Bullet reports a miss as 1.0; a hit exactly at the
+    end is a miss too)."""
     # world -> plane body frame: only z moves (the basis is the identity)
     sz = sz - level
     ez = ez - level

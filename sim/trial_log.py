@@ -5,12 +5,18 @@ each call costs more than its arithmetic); copying five rows costs a handful of 
 assignments, and the sums are taken over the whole trial in a few calls. Every sum runs
 in the order the loop ran it (``np.cumsum`` adds row after row; a row's own sum is the same
 reduction as before), so the terms are bit for bit those of per-step accumulation.
+
+The rows are written, after a check that the physics has not blown up, in one compiled
+call per net step (:meth:`TrialLog.keep`): as four numpy row copies and three checks this
+cost about 10 us per step on the rail and 35 us on the hexapod, cold after the physics.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 
@@ -36,10 +42,23 @@ class TrialSums:
 
 class TrialLog:
     """Preallocated rows, one per net step: the joint state (angles, velocities, torques,
-    as ``World.joint_state``), motor outputs, foot contacts and the body position. The loop
-    writes rows ``t`` itself."""
+    as ``World.joint_state``), motor outputs, foot contacts and the body position, written
+    by :meth:`keep` (or directly into the row views)."""
 
-    def __init__(self, steps: int, n_joints: int, n_motors: int, n_legs: int) -> None:
+    def __init__(
+        self,
+        steps: int,
+        n_joints: int,
+        n_motors: int,
+        n_legs: int,
+        *,
+        max_velocity: float = math.inf,
+        lowest: float = -math.inf,
+    ) -> None:
+        self.max_velocity = max_velocity
+        """A joint this fast (rad/s), or NaN, means the physics has blown up."""
+        self.lowest = lowest
+        """The body or a foot at or below this height (or NaN) has fallen through the ground."""
         self.joints = np.zeros((steps, 3, n_joints))
         self.angles, self.velocities, self.torques = self.joints.transpose(1, 0, 2)
         # two rows of zeros first: the motors "before" the trial, for the second difference
@@ -53,6 +72,33 @@ class TrialLog:
     def start(self, body: np.ndarray) -> None:
         """The body position before the first step."""
         self._body[0] = body
+
+    def keep(
+        self,
+        t: int,
+        joints: np.ndarray,
+        motors: np.ndarray,
+        contacts: np.ndarray,
+        body: np.ndarray,
+        feet_z: np.ndarray,
+    ) -> bool:
+        """Write row ``t`` (joint state (3, joints), motor outputs, foot contacts, body
+        position) if the physics is sound: every joint slower than ``max_velocity``, the
+        body and every foot (``feet_z``) above ``lowest``. False, writing nothing, if not."""
+        return _keep(
+            t,
+            joints,
+            motors,
+            contacts,
+            body,
+            feet_z,
+            self.max_velocity,
+            self.lowest,
+            self.joints,
+            self.motors,
+            self.contacts,
+            self.body,
+        )
 
     def sums(self, warmup: int, logged: int, standing: float) -> TrialSums:
         """Sums over the counted steps ``warmup`` .. ``logged - 1`` (``logged`` rows were
@@ -93,3 +139,34 @@ def _running_rows(rows: np.ndarray) -> np.ndarray:
     """zeros + row0 + row1 + ... in that order."""
     start = np.zeros((1, rows.shape[1]))
     return np.cumsum(np.concatenate([start, rows]), axis=0)[-1]
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _keep(
+    t: int,
+    joints: np.ndarray,
+    motors: np.ndarray,
+    contacts: np.ndarray,
+    body: np.ndarray,
+    feet_z: np.ndarray,
+    max_velocity: float,
+    lowest: float,
+    log_joints: np.ndarray,
+    log_motors: np.ndarray,
+    log_contacts: np.ndarray,
+    log_body: np.ndarray,
+) -> bool:
+    """:meth:`TrialLog.keep` (written as ``not x < limit`` so that NaN fails every test)."""
+    for velocity in joints[1]:
+        if not abs(velocity) < max_velocity:
+            return False
+    if not body[2] > lowest:
+        return False
+    for z in feet_z:
+        if not z > lowest:
+            return False
+    log_joints[t] = joints
+    log_motors[t] = motors
+    log_contacts[t] = contacts
+    log_body[t] = body
+    return True

@@ -8,9 +8,13 @@ for every trial). Its surface is what the executor drives:
   reproducible, a rebuild is (see ``../shared/reference/pybullet.md``);
 - ``sense()`` the sensor vector (``sensor_labels`` order, noisy);
 - ``act(motors)`` servo targets from motor values in [-1, 1] (``motor_labels`` order, noisy);
+- ``update(net)`` both around one step of a compiled net (what the executor calls);
 - ``step(n)`` n physics steps, then the state is read once: ``body_position``,
   ``joint_angles``, ``joint_velocities``, ``joint_torques``, ``foot_contacts``,
   ``foot_readings``, ``feet_z``.
+
+The arithmetic of sense and act runs compiled (``sim.control``), the Python side makes the
+pybullet calls.
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from nets import CompiledNet
 from nets.errors import InputError
 from nets.interface import (
     AMOS_MOTORS,
@@ -39,6 +44,7 @@ from nets.interface import (
 from nets.yamlio import suggest
 from scenarios.model import FLAT, ResolvedScenario, Scenario
 from sim._pybullet import pybullet as p
+from sim.control import sense_and_step, sensor_values, servo_targets
 from sim.foot_sensor import FootSensors
 from sim.loose_ground import add_loose_bed
 from sim.morphology import Morphology, load_morphology
@@ -121,6 +127,11 @@ def rail_load(morph: Morphology) -> float:
     return morph.body_mass / 3
 
 
+NOISE_ROWS = 128
+"""Net updates of sensor and motor noise drawn at a time (one numpy call per 128 updates,
+not one per update)."""
+
+
 class World:
     """A robot and its terrain in one pybullet client; see the module docstring."""
 
@@ -164,8 +175,10 @@ class World:
         self._ends = np.array([self._range(slot) for slot in self.joint_slots])
         self.joint_low = self._ends.min(axis=1)
         self.joint_high = self._ends.max(axis=1)
-        self._half_span = 0.5 * (self._ends[:, 1] - self._ends[:, 0])
-        self._centre = 0.5 * (self._ends[:, 1] + self._ends[:, 0])
+        low_end, high_end = self._ends.T
+        self._joint_map = np.array([0.5 * (high_end + low_end), 0.5 * (high_end - low_end)])
+        """Rows centre and half span of each joint (``sim.control``'s joint map)."""
+        self._centre, self._half_span = self._joint_map
         bone = morph.backbone
         self._forces = [
             morph.servo.max_force if slot is not None else bone.max_force  # type: ignore[union-attr]
@@ -188,19 +201,20 @@ class World:
         self.foot_contacts = np.zeros(len(legs), dtype=bool)
         self.foot_forces = np.zeros(len(legs))
         """Sum of the contact normal forces on each foot (N), read after every step."""
-        self._foot_pos = np.zeros((len(legs), 3))
-        self.feet_z = self._foot_pos[:, 2]
-        self._foot_matrices: list[tuple[float, ...]] = []
-        """Row-major rotation matrix of each tibia link frame, read after every step."""
+        self.foot_frames = np.zeros((len(legs), 7))
+        """Tibia link frame of each foot, read after every step: position (x, y, z) then
+        orientation quaternion (x, y, z, w), as ``getLinkStates`` gives them."""
+        self.feet_z = self.foot_frames[:, 2]
         self._sensors = np.zeros(self.n_sensors)
-        self._sensor_views()
-        # one step's noise, sensors then motors, drawn in one call by sense()
-        self._noise_buf = np.zeros(self.n_sensors + self.n_motors)
-        self._sensor_noise = self._noise_buf[: self.n_sensors]
-        self._motor_noise = self._noise_buf[self.n_sensors :]
-        self._motor_noise_drawn = False
+        self._slots = self._sensor_slots()
+        self._net_motors = np.zeros(self.n_motors)
         self.motor_command = np.zeros(self.n_motors)
         self._rng = np.random.default_rng(0)
+        self._noisy = False
+        self._noise = np.zeros((1, self.n_sensors + self.n_motors))
+        """The noise of NOISE_ROWS net updates, a row each: sensors then motors, times the
+        sd; drawn a block at a time from the trial's Generator (see :meth:`reset`)."""
+        self._noise_row = 0
         self.physics_steps_per_net_step = max(1, round(morph.control_period / options.time_step))
         self.vaam: VaamLayer | None = None
         if options.vaam:
@@ -226,22 +240,14 @@ class World:
         leg, joint = slot
         return self.morph.legs[self.legs[leg].leg_type].ranges[JOINTS[joint]]
 
-    def _sensor_views(self) -> None:
-        """Views that let sense() write angles and foot readings into the sensor vector
-        without index arrays: in AMOS order every angle then every foot, else per leg three
-        angles then the foot. The angles are mapped in a contiguous buffer first (ufuncs on
-        strided views cost twice as much) and copied into their view in one call."""
+    def _sensor_slots(self) -> np.ndarray:
+        """Index in the sensor vector of every joint's angle, then of every foot's reading:
+        in AMOS order every angle then every foot, else per leg three angles then the foot."""
         n_joints, n_legs = len(self.joint_slots), len(self.legs)
-        self._mapped = np.zeros(n_joints)
         if self.amos:
-            self._angle_view = self._sensors[:n_joints]
-            self._foot_view = self._sensors[n_joints:]
-            self._mapped_view = self._mapped
-        else:
-            per_leg = self._sensors.reshape(n_legs, 4)
-            self._angle_view = per_leg[:, :3]
-            self._foot_view = per_leg[:, 3]
-            self._mapped_view = self._mapped.reshape(n_legs, 3)
+            return np.arange(n_joints + n_legs)
+        angles = [4 * (j // 3) + j % 3 for j in range(n_joints)]
+        return np.array(angles + [4 * k + 3 for k in range(n_legs)])
 
     def _labels(self, names: tuple[str, ...]) -> tuple[str, ...]:
         if len(self.legs) == 1:
@@ -288,7 +294,9 @@ class World:
         """Rebuild robot (and the scene if the terrain changed).
 
         ``rng`` first draws the scenario's random parameters, then all sensor and motor
-        noise of the trial.
+        noise of the trial, NOISE_ROWS net updates at a time (the same numbers, in the same
+        order, as one draw per update: a trial's Generator is its own, so drawing ahead of
+        need changes nothing).
         """
         rng = rng if rng is not None else np.random.default_rng(0)
         scenario = FLAT if scenario is None else scenario
@@ -296,6 +304,10 @@ class World:
             scenario = scenario.resolve(rng)
         self._rng = rng
         self.noise = self.options.noise if noise is None else noise
+        self._noisy = self.noise > 0
+        self._noise = np.zeros((NOISE_ROWS if self._noisy else 1, self.n_sensors + self.n_motors))
+        if self._noisy:
+            self._draw_noise()
         c = self.client
         loose = self.options.ground == "loose"  # grains move: rebuilt for every trial
         if self.terrain is None or self.scenario != scenario or loose:
@@ -332,7 +344,6 @@ class World:
         plane = p.getBasePositionAndOrientation(terrain.bodies[0], physicsClientId=c)
         self.feet_sensors.set_terrain(plane[0][2], terrain.top, terrain.solids)
         self.motor_command[:] = 0.0
-        self._motor_noise_drawn = False
         if self.vaam is not None:
             self.vaam.reset()
         self._start_servos()
@@ -379,43 +390,70 @@ class World:
                 p.changeDynamics(robot.body_id, foot, frictionAnchor=1, physicsClientId=c)
 
     def sense(self) -> np.ndarray:
-        """Sensor vector: angles mapped to [-1, 1] and foot readings, plus noise.
-
-        With noise on, this draws the noise of the whole step, sensors then motors, in one
-        call (the same numbers, in the same order, as two draws); the next act() uses the
-        motor part."""
-        s = self._sensors
-        mapped = self._mapped
-        np.subtract(self.joint_angles, self._centre, out=mapped)
-        np.divide(mapped, self._half_span, out=mapped)
-        self._angle_view[...] = self._mapped_view
-        self._foot_view[...] = self.foot_readings
-        if self.noise > 0:
-            buf = self._noise_buf
-            self._rng.standard_normal(out=buf)
-            np.multiply(buf, self.noise, out=buf)
-            s += self._sensor_noise
-            self._motor_noise_drawn = True
-        return s
+        """Sensor vector: angles mapped to [-1, 1] and foot readings, plus noise (the sensor
+        part of this update's noise row; the next act() uses its motor part)."""
+        sensor_values(
+            self.joint_angles,
+            self.foot_readings,
+            self._joint_map,
+            self._slots,
+            self._noise,
+            self._noise_row,
+            self._noisy,
+            self._sensors,
+        )
+        return self._sensors
 
     def act(self, motors: np.ndarray) -> None:
         """Servo targets from motor values in [-1, 1] (noise added, then clipped); with the
-        VAAM layer the net's outputs pass through it first (foot forces of the last step)."""
-        command = self.motor_command
+        VAAM layer the net's outputs pass through it first (foot forces of the last step).
+        Moves on to the next row of noise."""
         source = motors if self.vaam is None else self.vaam.apply(motors, self.foot_forces)
-        if self.noise > 0:
-            noise = self._motor_noise
-            if not self._motor_noise_drawn:  # act() without sense() first
-                self._rng.standard_normal(out=noise)
-                np.multiply(noise, self.noise, out=noise)
-            np.add(source, noise, out=command)
-            self._motor_noise_drawn = False
-        else:
-            command[:] = source
-        # np.clip costs 5 us on 3 values; minimum then maximum gives the same numbers
-        np.minimum(command, 1.0, out=command)
-        np.maximum(command, -1.0, out=command)
-        self._send_targets(command)
+        servo_targets(
+            np.asarray(source, dtype=np.float64),
+            self._joint_map,
+            self._noise,
+            self._noise_row,
+            self._noisy,
+            self.motor_command,
+            self._targets,
+        )
+        if self._noisy:
+            self._noise_row += 1
+            if self._noise_row == len(self._noise):
+                self._draw_noise()
+        self._send_targets(self._targets)
+
+    def update(self, net: CompiledNet) -> np.ndarray:
+        """One net update: ``act(net.step(sense()))`` with the same numbers, the sensing and
+        the net step in one compiled call. Returns the net's motor outputs, in a buffer the
+        next update overwrites (copy them to keep them)."""
+        motors = self._net_motors
+        floats, ints = net.buffers
+        status = sense_and_step(
+            self.joint_angles,
+            self.foot_readings,
+            self._joint_map,
+            self._slots,
+            self._noise,
+            self._noise_row,
+            self._noisy,
+            self._sensors,
+            floats,
+            ints,
+            motors,
+        )
+        if status:
+            raise ValueError(f"net has not {self.n_sensors} inputs and {self.n_motors} outputs")
+        self.act(motors)
+        return motors
+
+    def _draw_noise(self) -> None:
+        """The next NOISE_ROWS rows of noise from the trial's Generator (row by row the
+        numbers a draw per update would give)."""
+        self._rng.standard_normal(out=self._noise)
+        np.multiply(self._noise, self.noise, out=self._noise)
+        self._noise_row = 0
 
     def _start_servos(self) -> None:
         """First servo commands of a new body, one call per joint: only setJointMotorControl2
@@ -441,13 +479,10 @@ class World:
                 physicsClientId=self.client,
             )
 
-    def _send_targets(self, command: np.ndarray) -> None:
-        """Servo targets for motor values ``command``, all joints in one call (the velocity
-        clamp stays from :meth:`_start_servos`; resending an unchanged target changes
-        nothing: the motor keeps no other state)."""
-        targets = self._targets
-        np.multiply(command, self._half_span, out=targets)
-        targets += self._centre
+    def _send_targets(self, targets: np.ndarray) -> None:
+        """Servo targets (joint positions), all joints in one call (the velocity clamp
+        stays from :meth:`_start_servos`; resending an unchanged target changes nothing: the
+        motor keeps no other state)."""
         robot = self.robot
         assert robot is not None
         p.setJointMotorControlArray(
@@ -509,11 +544,8 @@ class World:
         c = self.client
         feet = robot.feet
         links = p.getLinkStates(robot.body_id, feet, physicsClientId=c)
-        matrix = p.getMatrixFromQuaternion
-        positions = [link[4] for link in links]
-        self._foot_pos[:] = positions  # feet_z is a view of its z column
-        self._foot_matrices = [matrix(link[5]) for link in links]
-        self.feet_sensors.read(positions, self._foot_matrices, self.foot_readings)
+        self.foot_frames[:] = [link[4] + link[5] for link in links]  # feet_z is a view
+        self.feet_sensors.read(self.foot_frames, self.foot_readings)
         # every contact of the robot in one query, split per foot in Python lists (a numpy
         # scalar write per contact point costs more than the list and one assignment)
         touching = [False] * len(feet)
@@ -530,7 +562,7 @@ class World:
     @property
     def foot_positions(self) -> np.ndarray:
         """World positions of the tibia link frames (FTi joints), one row per leg."""
-        return self._foot_pos
+        return self.foot_frames[:, :3]
 
     def close(self) -> None:
         """Disconnect the client (a closed world cannot be reset again)."""

@@ -52,7 +52,7 @@ def test_plane_hit_fraction_equals_bullets_ray_test_bit_for_bit(level):
                 starts[k : k + 1000], ends[k : k + 1000], numThreads=1, physicsClientId=client
             )
             cast += [hit[2] for hit in batch]
-        computed = [plane_hit_fraction(a, b, level) for a, b in zip(starts, ends, strict=True)]
+        computed = [plane_hit_fraction(*a, *b, level) for a, b in zip(starts, ends, strict=True)]
         assert sum(f < 1.0 for f in cast) > n // 4  # many rays hit
         assert computed == cast
     finally:
@@ -60,8 +60,9 @@ def test_plane_hit_fraction_equals_bullets_ray_test_bit_for_bit(level):
 
 
 def random_frames(world: World, rng: np.random.Generator, n: int):
-    """n random foot frames per foot: anywhere along the terrain, cap centres from below
-    the lowest ground to above the highest, any orientation."""
+    """n random foot frames per foot (rows as ``World.foot_frames``): anywhere along the
+    terrain, cap centres from below the lowest ground to above the highest, any
+    orientation."""
     terrain = world.terrain
     low, high = terrain.lowest - 0.005, terrain.top + 0.02
     feet = len(world.legs)
@@ -77,7 +78,7 @@ def random_frames(world: World, rng: np.random.Generator, n: int):
         matrices = [p.getMatrixFromQuaternion(q) for q in quaternions[k].tolist()]
         # place the cap centre (not the link frame) at the drawn height
         z = rng.uniform(low, high, feet) - np.array([m[8] for m in matrices]) * offset
-        yield np.column_stack([x[k], y[k], z]).tolist(), matrices
+        yield np.column_stack([x[k], y[k], z, quaternions[k]])
 
 
 @pytest.mark.parametrize("world_name", ["rail:hind", "hexapod"])
@@ -92,11 +93,11 @@ def test_computed_readings_equal_cast_rays_over_random_poses(world_name, scenari
         rng = np.random.default_rng(3)
         feet = len(world.legs)
         partial = 0
-        for positions, matrices in random_frames(world, rng, 400 if feet == 1 else 150):
+        for frames in random_frames(world, rng, 400 if feet == 1 else 150):
             fast, cast = np.zeros(feet), np.zeros(feet)
-            sensors.read(positions, matrices, fast)
-            sensors.read(positions, matrices, cast, cast_all=True)
-            assert np.array_equal(fast, cast), (positions, matrices)
+            sensors.read(frames, fast)
+            sensors.read(frames, cast, cast_all=True)
+            assert np.array_equal(fast, cast), frames
             partial += int(np.sum((cast > 0) & (cast < sensors.full)))
         assert partial > 10  # the test saw readings between none and full contact
     finally:
@@ -111,7 +112,7 @@ def test_readings_during_a_walk_equal_cast_rays(world_name):
 
     def check(w, t):
         cast = np.zeros(len(w.legs))
-        w.feet_sensors.read(w.foot_positions.tolist(), w._foot_matrices, cast, cast_all=True)
+        w.feet_sensors.read(w.foot_frames, cast, cast_all=True)
         assert np.array_equal(cast, w.foot_readings)
         seen.append(cast.copy())
 
@@ -124,11 +125,10 @@ def test_readings_during_a_walk_equal_cast_rays(world_name):
     assert np.any(readings == 0.0) and np.any(readings > 0.0)
 
 
-def _send_targets_per_joint(world: World, command: np.ndarray) -> None:
+def _send_targets_per_joint(world: World, targets: np.ndarray) -> None:
     """The earlier servo command: one setJointMotorControl2 per joint, with maxVelocity."""
     servo = world.morph.servo
-    targets = (world._centre + command * world._half_span).tolist()
-    for joint, target, force in zip(world._joint_ids, targets, world._forces, strict=True):
+    for joint, target, force in zip(world._joint_ids, targets.tolist(), world._forces, strict=True):
         p.setJointMotorControl2(
             world.robot.body_id,
             joint,
@@ -159,7 +159,7 @@ def test_array_servo_command_keeps_the_velocity_clamp_and_the_physics(world_name
     net = walker(world_name)
     world = make_world(world_name)
     per_joint = make_world(world_name)
-    per_joint._send_targets = lambda command: _send_targets_per_joint(per_joint, command)
+    per_joint._send_targets = lambda targets: _send_targets_per_joint(per_joint, targets)
     try:
         a = run_trial(net, world, "flat", 120, seed=4, record=True)
         b = run_trial(net, per_joint, "flat", 120, seed=4, record=True)

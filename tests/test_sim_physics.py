@@ -89,6 +89,5 @@ def test_foot_sensor_skipping_high_feet_reads_the_same_as_casting_every_ray(hexa
         hexapod.act(tripod(t / PERIOD, HEXAPOD_LEGS))
         hexapod.step(10)
         every = np.zeros(6)
-        positions = hexapod.foot_positions.tolist()
-        hexapod.feet_sensors.read(positions, hexapod._foot_matrices, every, cast_all=True)
+        hexapod.feet_sensors.read(hexapod.foot_frames, every, cast_all=True)
         assert np.array_equal(every, hexapod.foot_readings)

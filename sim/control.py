@@ -1,0 +1,94 @@
+"""The world's side of a net update, compiled: sensor values in, servo targets out.
+
+A net update maps the joint angles to [-1, 1] and puts them with the foot readings into
+the sensor vector (plus noise), steps the net (:func:`nets.kernel.step_net`) and maps the
+motor values (plus noise, clipped to [-1, 1]) onto the joints' ranges. On 3 to 19 joints
+each numpy call costs more than its arithmetic, and after ten ``stepSimulation`` calls
+every call runs cold: done as numpy calls this was about 15 us per update on the rail and
+50 us on the hexapod; here it is two compiled calls (:func:`sense_and_step`, then
+:func:`servo_targets`, with the VAAM layer free to sit between them).
+
+The arithmetic is the numpy code's, operation for operation, in IEEE double precision
+without fused multiply-add (numba compiles it as written), so the numbers are the same:
+sensor = (angle - centre) / half_span + noise; command = min(max(motor + noise, -1), 1);
+target = command * half_span + centre.
+
+Shapes: ``joint_map`` is (2, joints), rows centre and half span (motor value -1 maps to
+centre - half_span; a half span may be negative); ``slots`` holds, for every joint and
+then every foot, the index of its value in the sensor vector. ``noise`` is a block of
+rows, one per net update, each the sensor noise then the motor noise (already scaled by
+its sd); ``noisy`` False adds none (not even zeros, which would turn -0.0 into 0.0).
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+from nets.kernel import step_net
+
+
+@numba.njit(cache=True, error_model="numpy")
+def sensor_values(
+    angles: np.ndarray,
+    readings: np.ndarray,
+    joint_map: np.ndarray,
+    slots: np.ndarray,
+    noise: np.ndarray,
+    row: int,
+    noisy: bool,
+    sensors: np.ndarray,
+) -> None:
+    """Fill ``sensors``: every mapped joint angle and foot reading at its slot, plus noise."""
+    n_joints = angles.shape[0]
+    for j in range(n_joints):
+        slot = slots[j]
+        value = (angles[j] - joint_map[0, j]) / joint_map[1, j]
+        sensors[slot] = value + noise[row, slot] if noisy else value
+    for k in range(readings.shape[0]):
+        slot = slots[n_joints + k]
+        sensors[slot] = readings[k] + noise[row, slot] if noisy else readings[k]
+
+
+@numba.njit(cache=True, error_model="numpy")
+def sense_and_step(
+    angles: np.ndarray,
+    readings: np.ndarray,
+    joint_map: np.ndarray,
+    slots: np.ndarray,
+    noise: np.ndarray,
+    row: int,
+    noisy: bool,
+    sensors: np.ndarray,
+    net_floats: np.ndarray,
+    net_ints: np.ndarray,
+    motors: np.ndarray,
+) -> int:
+    """:func:`sensor_values`, then one step of the net packed in ``net_floats``/``net_ints``
+    (:mod:`nets.layout`) on those sensor values; its outputs go to ``motors``. Returns the
+    net kernel's status (0, or -1 for a sensor vector of the wrong size)."""
+    sensor_values(angles, readings, joint_map, slots, noise, row, noisy, sensors)
+    return step_net(sensors, net_floats, net_ints, motors)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def servo_targets(
+    motors: np.ndarray,
+    joint_map: np.ndarray,
+    noise: np.ndarray,
+    row: int,
+    noisy: bool,
+    command: np.ndarray,
+    targets: np.ndarray,
+) -> None:
+    """Motor values plus their noise (the row's last ``len(motors)`` values), clipped to
+    [-1, 1] into ``command`` (NaN stays NaN, as with numpy), and the joint targets."""
+    first = noise.shape[1] - motors.shape[0]
+    for j in range(motors.shape[0]):
+        value = motors[j] + noise[row, first + j] if noisy else motors[j]
+        if value > 1.0:
+            value = 1.0
+        if value < -1.0:
+            value = -1.0
+        command[j] = value
+        targets[j] = value * joint_map[1, j] + joint_map[0, j]
