@@ -74,7 +74,7 @@ class FootSensors:
     iterative convex cast, not worth imitating).
 
     The work on the link frames (rotation matrices, cap centres, the fan in world axes, the
-    plane readings) is one compiled call, :func:`_read_feet`, in plain float arithmetic in
+    plane readings) is one compiled function, :func:`read_feet`, in plain float arithmetic in
     a fixed order: a numpy matrix product would go through BLAS, whose rounding depends on
     the CPU's kernel (FMA or not: OpenBLAS' Haswell and Sandybridge kernels give different
     bits), so readings, and trials, would differ between machines. In Python the same work
@@ -91,14 +91,16 @@ class FootSensors:
         self.length = self.radius + self.range
         self.n_feet = n_feet
         self.n_rays = len(self.directions)
-        self._offset = float(self.centre[2])
-        """z of the cap centre in the tibia frame (the centre lies on the tibia's axis)."""
         self._rays = self.directions * self.length
         """Every ray scaled to its length, in the tibia frame."""
         self._scale = self.length / self.range
-        # rays whose end lies this close (ul) above the lowest end may be the nearest hit
-        self._tie = 1e-9 * self.length
-        # per foot, written by _read_feet: cap centre, rotation matrix, whether to cast
+        self._params = np.zeros(len(PARAMS))
+        """The kernel's scalars, in PARAMS order (floor and reach set by set_terrain)."""
+        self._params[OFFSET] = self.centre[2]  # the cap centre lies on the tibia's axis
+        self._params[TIE] = 1e-9 * self.length
+        self._params[SCALE] = self._scale
+        self._params[FULL] = self.full
+        # per foot, written by read_feet: cap centre, rotation matrix, whether to cast
         self._centres = np.zeros((n_feet, 3))
         self._matrices = np.zeros((n_feet, 9))
         self._cast_feet = np.zeros(n_feet, dtype=np.bool_)
@@ -113,8 +115,8 @@ class FootSensors:
     ) -> None:
         """The terrain the rays can meet: the plane's level ``floor``, the highest point
         ``top`` and the bounding boxes (min, max corners) of every other terrain body."""
-        self._floor = floor
-        self._reach = top + self.length
+        self._params[FLOOR] = floor
+        self._params[REACH] = top + self.length
         margin = self.length + SOLID_SLACK
         zones: list[list[float]] = []
         for low, high in sorted(solids, key=lambda box: box[0][0]):
@@ -125,6 +127,15 @@ class FootSensors:
                 zones.append([start, end])
         self._zones = np.array(zones, dtype=float).reshape(-1, 2).T.copy()
         """Row 0 the start, row 1 the end (x) of each zone where feet cast, sorted."""
+        self.kernel_args = (
+            self._rays,
+            self._zones,
+            self._params,
+            self._centres,
+            self._matrices,
+            self._cast_feet,
+        )
+        """What :func:`read_feet` needs after the frames, the flag and the readings."""
 
     def read(self, frames: np.ndarray, out: np.ndarray, *, cast_all: bool = False) -> None:
         """Fill ``out`` with each foot's reading from the tibia link frames ``frames``: one
@@ -132,27 +143,11 @@ class FootSensors:
         ``getLinkStates`` gives them. A foot whose cap centre is more than the ray length
         above the terrain's top reads 0 without casting (what the rays would give).
         ``cast_all`` casts every ray of every foot (the reference the shortcuts must equal)."""
-        cast = _read_feet(
-            frames,
-            self._rays,
-            self._offset,
-            self._floor,
-            np.inf if cast_all else self._reach,
-            self._zones,
-            self._tie,
-            self._scale,
-            self.full,
-            cast_all,
-            out,
-            self._centres,
-            self._matrices,
-            self._cast_feet,
-        )
-        if cast:
-            self._cast(out)
+        if read_feet(frames, cast_all, out, *self.kernel_args):
+            self.cast_marked(out)
 
-    def _cast(self, out: np.ndarray) -> None:
-        """Cast the rays of the feet :func:`_read_feet` marked, in one call."""
+    def cast_marked(self, out: np.ndarray) -> None:
+        """Readings of the feet :func:`read_feet` marked, by casting their rays in one call."""
         feet = np.flatnonzero(self._cast_feet)
         rays = self.n_rays
         _ray_ends(self._centres, self._matrices, self._rays, self._ends)
@@ -174,27 +169,32 @@ class FootSensors:
 
 CAST = -1.0
 """What :func:`_over_plane` returns for a foot whose rays must be cast (readings are >= 0)."""
+PARAMS = ("offset", "floor", "reach", "tie", "scale", "full")
+"""The scalars of :func:`read_feet`, in one array: z of the cap centre in the tibia frame,
+the plane's level, the highest z a cap centre can have and still reach terrain, the
+distance (ul) within which ray ends count as tied for lowest, range to closeness, and the
+full reading."""
+OFFSET, FLOOR, REACH, TIE, SCALE, FULL = range(len(PARAMS))
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _read_feet(
+def read_feet(
     frames: np.ndarray,
-    rays: np.ndarray,
-    offset: float,
-    floor: float,
-    reach: float,
-    zones: np.ndarray,
-    tie: float,
-    scale: float,
-    full: float,
     cast_all: bool,
     out: np.ndarray,
+    rays: np.ndarray,
+    zones: np.ndarray,
+    params: np.ndarray,
     centres: np.ndarray,
     matrices: np.ndarray,
     cast: np.ndarray,
 ) -> int:
     """Readings of the feet whose rays can meet only the plane; the others are marked in
-    ``cast`` (their count is returned). Writes each foot's cap centre and rotation matrix."""
+    ``cast`` (their count is returned). Writes each foot's cap centre and rotation matrix.
+    ``cast_all`` marks every foot (the cast reference)."""
+    offset, floor, tie = params[OFFSET], params[FLOOR], params[TIE]
+    reach = np.inf if cast_all else params[REACH]
+    scale, full = params[SCALE], params[FULL]
     n_cast = 0
     for foot in range(frames.shape[0]):
         px, py, pz, qx, qy, qz, qw = frames[foot]

@@ -57,6 +57,7 @@ from sim.robot import (
     foot_point,
     mid_posture,
 )
+from sim.state_read import FIXED_BASE, read_robot
 from sim.terrain import Terrain, build_terrain
 from sim.vaam import VaamLayer
 
@@ -136,6 +137,8 @@ class World:
     """A robot and its terrain in one pybullet client; see the module docstring."""
 
     kind: str = ""
+    _sliders = False
+    """Whether the first two joint states are the body's x and z (the rail)."""
 
     def __init__(
         self, name: str, morph: Morphology, legs: tuple[LegSpec, ...], options: WorldOptions
@@ -533,24 +536,33 @@ class World:
         for _ in range(n):
             p.stepSimulation(physicsClientId=self.client)
 
-    def _read_state(self) -> None:
+    def _base_pose(self) -> tuple:
+        """The base's (position, orientation quaternion) now."""
         raise NotImplementedError
 
-    def _read_legs(self, states: list) -> None:
+    def _read_state(self) -> None:
+        """Body pose, joint state, foot frames and readings, foot contacts and forces."""
         robot = self.robot
         assert robot is not None
-        angles, velocities, _, torques = zip(*states, strict=True)
-        self.joint_state[:] = (angles, velocities, torques)
-        c = self.client
-        feet = robot.feet
-        links = p.getLinkStates(robot.body_id, feet, physicsClientId=c)
-        self.foot_frames[:] = [link[4] + link[5] for link in links]  # feet_z is a view
-        self.feet_sensors.read(self.foot_frames, self.foot_readings)
+        c, body, feet = self.client, robot.body_id, robot.feet
+        sensors = self.feet_sensors
+        if read_robot(
+            self._base_pose(),
+            p.getJointStates(body, self._state_joints, physicsClientId=c),
+            p.getLinkStates(body, feet, physicsClientId=c),
+            self._sliders,
+            self.joint_state,
+            self.body_position,
+            self.body_orientation,
+            self.foot_frames,  # feet_z is a view
+            self.foot_readings,
+            *sensors.kernel_args,
+        ):
+            sensors.cast_marked(self.foot_readings)
         # every contact of the robot in one query, split per foot in Python lists (a numpy
         # scalar write per contact point costs more than the list and one assignment)
         touching = [False] * len(feet)
         forces = [0.0] * len(feet)
-        body = robot.body_id
         for contact in p.getContactPoints(bodyA=body, physicsClientId=c):
             if contact[2] != body and contact[3] in feet:
                 leg = feet.index(contact[3])
@@ -588,6 +600,7 @@ class RailWorld(World):
     """
 
     kind = "rail"
+    _sliders = True
 
     def __init__(self, leg_type: str, morph: Morphology, options: WorldOptions) -> None:
         spec = LegSpec(label="leg", leg_type=leg_type, right=True)
@@ -632,13 +645,8 @@ class RailWorld(World):
         )
         self._state_joints = list(robot.slider_joints) + list(robot.leg_joints)
 
-    def _read_state(self) -> None:
-        robot = self.robot
-        assert robot is not None
-        states = p.getJointStates(robot.body_id, self._state_joints, physicsClientId=self.client)
-        self.body_position[0] = states[0][0]
-        self.body_position[2] = states[1][0]
-        self._read_legs(states[2:])
+    def _base_pose(self) -> tuple:
+        return FIXED_BASE  # the body's x and z are the first two joint states
 
 
 class HexapodWorld(World):
@@ -661,15 +669,10 @@ class HexapodWorld(World):
         super()._configure_robot()
         self._state_joints = list(self._joint_ids)
 
-    def _read_state(self) -> None:
+    def _base_pose(self) -> tuple:
         robot = self.robot
         assert robot is not None
-        c = self.client
-        position, orientation = p.getBasePositionAndOrientation(robot.body_id, physicsClientId=c)
-        self.body_position[:] = position
-        self.body_orientation[:] = orientation
-        states = p.getJointStates(robot.body_id, self._state_joints, physicsClientId=c)
-        self._read_legs(states)
+        return p.getBasePositionAndOrientation(robot.body_id, physicsClientId=self.client)
 
 
 WORLD_KINDS = ("rail", "hexapod")
