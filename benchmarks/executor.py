@@ -8,7 +8,11 @@ For each world:
 (b) a full trial through ``run_trial`` (sensing, foot rays, contacts, net, noise, servo
     commands, fitness terms) with the same number of physics steps, timing the
     stepSimulation calls inside it: overhead = (trial - its physics) / its physics;
-(c) the reproducible reset (robot rebuild) as a share of one trial.
+(c) the reproducible reset (robot rebuild) as a share of one trial;
+(d) the floor: the same trial's servo targets replayed by a loop that makes only pybullet
+    calls, timed like (b): first the calls a trial strictly needs (read the joints, send
+    the targets, step), then every query the executor makes (also the base pose, the foot
+    link frames and the contacts). No executor on pybullet can go below the second.
 Medians of ``--rounds``. ``--clock cpu`` times with this process's CPU time instead of the
 wall clock: on a shared machine the wall clock also counts the time other processes hold
 the core (pybullet DIRECT runs in this process, on this thread).
@@ -22,6 +26,7 @@ import time
 
 from nets import seed_net
 from sim import make_world, run_trial
+from sim._pybullet import pybullet as p
 from sim.patterns import hold
 
 PHYSICS_PER_NET = 10
@@ -58,6 +63,53 @@ def full_trial(world, net, net_steps: int, clock=time.perf_counter) -> tuple[flo
     return total, physics[0]
 
 
+def trial_targets(world, net, net_steps: int) -> list[list[float]]:
+    """The servo targets a trial sent, one list per net step."""
+    targets: list[list[float]] = []
+    run_trial(
+        net,
+        world,
+        "flat",
+        net_steps,
+        seed=1,
+        on_step=lambda w, t: targets.append(w._targets.tolist()),
+    )
+    return targets
+
+
+def floor(world, targets, every_query: bool, clock=time.perf_counter) -> tuple[float, float]:
+    """(loop seconds, seconds inside stepSimulation) of a loop sending ``targets`` that makes
+    only pybullet calls: joint states, servo targets, physics; with ``every_query`` also
+    the base pose, the foot link frames and the contacts, as the executor reads them."""
+    world.reset()
+    c, body, feet = world.client, world.robot.body_id, world.robot.feet
+    joints, ids, forces = world._state_joints, world._joint_ids, world._forces
+    gains, damping = world._position_gains, world._velocity_gains
+    physics = 0.0
+    start = clock()
+    for target in targets:
+        p.getJointStates(body, joints, physicsClientId=c)
+        if every_query:
+            p.getBasePositionAndOrientation(body, physicsClientId=c)
+            p.getLinkStates(body, feet, physicsClientId=c)
+            p.getContactPoints(bodyA=body, physicsClientId=c)
+        p.setJointMotorControlArray(
+            body,
+            ids,
+            p.POSITION_CONTROL,
+            targetPositions=target,
+            forces=forces,
+            positionGains=gains,
+            velocityGains=damping,
+            physicsClientId=c,
+        )
+        stepping = clock()
+        for _ in range(PHYSICS_PER_NET):
+            p.stepSimulation(physicsClientId=c)
+        physics += clock() - stepping
+    return clock() - start, physics
+
+
 def reset_cost(world, repeats: int = 20, clock=time.perf_counter) -> float:
     world.reset()
     start = clock()
@@ -87,6 +139,7 @@ def main() -> None:
         f"{args.clock} clock"
     )
     print(header)
+    floors = []
     for name, net in cases:
         world = make_world(name)
         run_trial(net, world, "flat", 30, seed=0)  # warm caches
@@ -102,7 +155,18 @@ def main() -> None:
             f"{physics_steps / raw:12.0f} "
             f"{physics_steps / trial:9.0f} {1000 * reset:9.2f} {100 * reset / trial:11.2f}%"
         )
+        targets = trial_targets(world, net, args.steps)
+        line = f"{name:<10}"
+        for every_query in (False, True):
+            runs = sorted(floor(world, targets, every_query, clock) for _ in range(args.rounds))
+            total, stepping = runs[len(runs) // 2]
+            per_update = 1e6 * (total - stepping) / args.steps
+            line += f" {100 * (total - stepping) / stepping:8.1f}% {per_update:10.1f}"
+        floors.append(line)
         world.close()
+    print("floor: pybullet calls only, the trial's targets replayed")
+    print(f"{'world':<10} {'needed':>9} {'us/update':>10} {'all reads':>9} {'us/update':>10}")
+    print("\n".join(floors))
 
 
 if __name__ == "__main__":

@@ -5,8 +5,9 @@ the sensor vector (plus noise), steps the net (:func:`nets.kernel.step_net`) and
 motor values (plus noise, clipped to [-1, 1]) onto the joints' ranges. On 3 to 19 joints
 each numpy call costs more than its arithmetic, and after ten ``stepSimulation`` calls
 every call runs cold: done as numpy calls this was about 15 us per update on the rail and
-50 us on the hexapod; here it is two compiled calls (:func:`sense_and_step`, then
-:func:`servo_targets`, with the VAAM layer free to sit between them).
+50 us on the hexapod; here it is one compiled call, :func:`control_step` (with the VAAM
+layer, which runs in Python between the net and the servos: :func:`sensor_values`, the
+net's own step, and :func:`servo_targets`).
 
 The arithmetic is the numpy code's, operation for operation, in IEEE double precision
 without fused multiply-add (numba compiles it as written), so the numbers are the same:
@@ -51,27 +52,6 @@ def sensor_values(
 
 
 @numba.njit(cache=True, error_model="numpy")
-def sense_and_step(
-    angles: np.ndarray,
-    readings: np.ndarray,
-    joint_map: np.ndarray,
-    slots: np.ndarray,
-    noise: np.ndarray,
-    row: int,
-    noisy: bool,
-    sensors: np.ndarray,
-    net_floats: np.ndarray,
-    net_ints: np.ndarray,
-    motors: np.ndarray,
-) -> int:
-    """:func:`sensor_values`, then one step of the net packed in ``net_floats``/``net_ints``
-    (:mod:`nets.layout`) on those sensor values; its outputs go to ``motors``. Returns the
-    net kernel's status (0, or -1 for a sensor vector of the wrong size)."""
-    sensor_values(angles, readings, joint_map, slots, noise, row, noisy, sensors)
-    return step_net(sensors, net_floats, net_ints, motors)
-
-
-@numba.njit(cache=True, error_model="numpy")
 def servo_targets(
     motors: np.ndarray,
     joint_map: np.ndarray,
@@ -92,3 +72,30 @@ def servo_targets(
             value = -1.0
         command[j] = value
         targets[j] = value * joint_map[1, j] + joint_map[0, j]
+
+
+@numba.njit(cache=True, error_model="numpy")
+def control_step(
+    angles: np.ndarray,
+    readings: np.ndarray,
+    joint_map: np.ndarray,
+    slots: np.ndarray,
+    noise: np.ndarray,
+    row: int,
+    noisy: bool,
+    sensors: np.ndarray,
+    net_floats: np.ndarray,
+    net_ints: np.ndarray,
+    motors: np.ndarray,
+    command: np.ndarray,
+    targets: np.ndarray,
+) -> int:
+    """A whole net update: :func:`sensor_values`, one step of the net packed in
+    ``net_floats``/``net_ints`` (:mod:`nets.layout`) on them, its outputs into ``motors``,
+    and :func:`servo_targets` of those. Returns the net kernel's status (0, or -1 for a
+    sensor vector of the wrong size, and then nothing after the sensors is written)."""
+    sensor_values(angles, readings, joint_map, slots, noise, row, noisy, sensors)
+    status = step_net(sensors, net_floats, net_ints, motors)
+    if status == 0:
+        servo_targets(motors, joint_map, noise, row, noisy, command, targets)
+    return status

@@ -44,7 +44,7 @@ from nets.interface import (
 from nets.yamlio import suggest
 from scenarios.model import FLAT, ResolvedScenario, Scenario
 from sim._pybullet import pybullet as p
-from sim.control import sense_and_step, sensor_values, servo_targets
+from sim.control import control_step, sensor_values, servo_targets
 from sim.foot_sensor import FootSensors
 from sim.loose_ground import add_loose_bed
 from sim.morphology import Morphology, load_morphology
@@ -355,6 +355,7 @@ class World:
     def _configure_robot(self) -> None:
         c, robot, morph = self.client, self.robot, self.morph
         assert robot is not None
+        self._leg_of_foot = {foot: leg for leg, foot in enumerate(robot.feet)}
         self._joint_ids = [
             robot.backbone_joint if slot is None else robot.leg_joints[3 * slot[0] + slot[1]]
             for slot in self.joint_slots
@@ -421,19 +422,20 @@ class World:
             self.motor_command,
             self._targets,
         )
-        if self._noisy:
-            self._noise_row += 1
-            if self._noise_row == len(self._noise):
-                self._draw_noise()
+        self._next_noise_row()
         self._send_targets(self._targets)
 
     def update(self, net: CompiledNet) -> np.ndarray:
-        """One net update: ``act(net.step(sense()))`` with the same numbers, the sensing and
-        the net step in one compiled call. Returns the net's motor outputs, in a buffer the
-        next update overwrites (copy them to keep them)."""
+        """One net update: ``act(net.step(sense()))`` with the same numbers, in one compiled
+        call unless the VAAM layer (Python) sits between the net and the servos. Returns the
+        net's motor outputs, in a buffer the next update may overwrite (copy to keep)."""
+        if self.vaam is not None:
+            motors = net.step(self.sense())
+            self.act(motors)
+            return motors
         motors = self._net_motors
         floats, ints = net.buffers
-        status = sense_and_step(
+        if control_step(
             self.joint_angles,
             self.foot_readings,
             self._joint_map,
@@ -445,11 +447,19 @@ class World:
             floats,
             ints,
             motors,
-        )
-        if status:
+            self.motor_command,
+            self._targets,
+        ):
             raise ValueError(f"net has not {self.n_sensors} inputs and {self.n_motors} outputs")
-        self.act(motors)
+        self._next_noise_row()
+        self._send_targets(self._targets)
         return motors
+
+    def _next_noise_row(self) -> None:
+        if self._noisy:
+            self._noise_row += 1
+            if self._noise_row == len(self._noise):
+                self._draw_noise()
 
     def _draw_noise(self) -> None:
         """The next NOISE_ROWS rows of noise from the trial's Generator (row by row the
@@ -544,32 +554,40 @@ class World:
         """Body pose, joint state, foot frames and readings, foot contacts and forces."""
         robot = self.robot
         assert robot is not None
-        c, body, feet = self.client, robot.body_id, robot.feet
+        c, body, leg_of = self.client, robot.body_id, self._leg_of_foot
+        # every contact of the robot in one query, split per foot in Python lists
+        touching = [False] * len(leg_of)
+        forces = [0.0] * len(leg_of)
+        for contact in p.getContactPoints(bodyA=body, physicsClientId=c):
+            leg = leg_of.get(contact[3])
+            if leg is not None and contact[2] != body:
+                touching[leg] = True
+                forces[leg] += contact[9]
+        joints = p.getJointStates(body, self._state_joints, physicsClientId=c)
+        angles, velocities, _, torques = zip(*joints, strict=True)
+        links = p.getLinkStates(body, robot.feet, physicsClientId=c)
+        _, _, _, _, places, turns = zip(*links, strict=True)
         sensors = self.feet_sensors
         if read_robot(
             self._base_pose(),
-            p.getJointStates(body, self._state_joints, physicsClientId=c),
-            p.getLinkStates(body, feet, physicsClientId=c),
+            angles,
+            velocities,
+            torques,
+            places,
+            turns,
+            tuple(touching),
+            tuple(forces),
             self._sliders,
             self.joint_state,
             self.body_position,
             self.body_orientation,
             self.foot_frames,  # feet_z is a view
+            self.foot_contacts,
+            self.foot_forces,
             self.foot_readings,
             *sensors.kernel_args,
         ):
             sensors.cast_marked(self.foot_readings)
-        # every contact of the robot in one query, split per foot in Python lists (a numpy
-        # scalar write per contact point costs more than the list and one assignment)
-        touching = [False] * len(feet)
-        forces = [0.0] * len(feet)
-        for contact in p.getContactPoints(bodyA=body, physicsClientId=c):
-            if contact[2] != body and contact[3] in feet:
-                leg = feet.index(contact[3])
-                touching[leg] = True
-                forces[leg] += contact[9]
-        self.foot_contacts[:] = touching
-        self.foot_forces[:] = forces
 
     @property
     def foot_positions(self) -> np.ndarray:
