@@ -59,6 +59,16 @@ def test_plane_hit_fraction_equals_bullets_ray_test_bit_for_bit(level):
         p.disconnect(client)
 
 
+def test_rotation_matrix_equals_getMatrixFromQuaternion_bit_for_bit():
+    from sim.foot_sensor import rotation_matrix
+
+    rng = np.random.default_rng(11)
+    quaternions = rng.normal(size=(5000, 4))
+    quaternions[::2] /= np.linalg.norm(quaternions[::2], axis=1, keepdims=True)
+    for q in quaternions.tolist():
+        assert rotation_matrix(*q) == p.getMatrixFromQuaternion(q)
+
+
 def random_frames(world: World, rng: np.random.Generator, n: int):
     """n random foot frames per foot (rows as ``World.foot_frames``): anywhere along the
     terrain, cap centres from below the lowest ground to above the highest, any

@@ -69,3 +69,46 @@ def test_sums_equal_per_step_accumulation(joints, legs, warmup, logged):
         strict=True,
     ):
         assert np.array_equal(a, b), name
+
+
+def sound_state(joints: int = 3, legs: int = 1):
+    """A joint state (3, joints), motors, contacts, body position and feet heights."""
+    state = np.full((3, joints), 0.5)
+    return (
+        state,
+        np.full(joints, 0.25),
+        np.ones(legs, dtype=bool),
+        np.array([0.1, 0, 0.07]),
+        (np.full(legs, 0.01)),
+    )
+
+
+def test_keep_writes_the_row_of_a_sound_step():
+    log = TrialLog(10, 3, 3, 1, max_velocity=50.0, lowest=-0.05)
+    joints, motors, contacts, body, feet = sound_state()
+    assert log.keep(4, joints, motors, contacts, body, feet)
+    assert np.array_equal(log.joints[4], joints) and np.array_equal(log.motors[4], motors)
+    assert np.array_equal(log.contacts[4], contacts) and np.array_equal(log.body[4], body)
+
+
+@pytest.mark.parametrize(
+    "broken",
+    ["nan velocity", "fast joint", "infinite velocity", "body below", "foot below", "nan foot"],
+)
+def test_keep_refuses_a_blown_up_step_and_writes_nothing(broken):
+    log = TrialLog(10, 3, 3, 2, max_velocity=50.0, lowest=-0.05)
+    joints, motors, contacts, body, feet = sound_state(legs=2)
+    if broken == "nan velocity":
+        joints[1, 2] = np.nan
+    elif broken == "fast joint":
+        joints[1, 0] = -50.0
+    elif broken == "infinite velocity":
+        joints[1, 1] = np.inf
+    elif broken == "body below":
+        body[2] = -0.05
+    elif broken == "foot below":
+        feet[1] = -0.06
+    else:
+        feet[0] = np.nan
+    assert not log.keep(4, joints, motors, contacts, body, feet)
+    assert not log.joints[4].any() and not log.motors[4].any() and not log.body[4].any()

@@ -94,3 +94,54 @@ def test_gap_and_step_down_lower_the_ground():
     assert [level for *_, level in gap] == [0.0, -0.3, 0.0]
     down = ground_profile(load_scenario("step-down").resolve(default_rng(0)), 0.1)
     assert down[1][0] == pytest.approx(0.14) and down[1][2] == -0.02
+
+
+@pytest.mark.parametrize("world_name", ["rail:hind", "hexapod:amos"])
+def test_one_compiled_update_equals_sense_net_step_act(world_name):
+    """World.update(net) gives the numbers of act(net.step(sense())), noise included."""
+    from nets import compile_net, seed_net
+
+    rail = world_name.startswith("rail")
+    net = seed_net("stick-insect") if rail else seed_net("amos-mnn", mi=0.18, world=world_name)
+    fused, composed = make_world(world_name), make_world(world_name)
+    a, b = compile_net(net), compile_net(net)
+    try:
+        fused.reset(None, np.random.default_rng(4))
+        composed.reset(None, np.random.default_rng(4))
+        for _ in range(150):  # past the first block of noise rows
+            motors = fused.update(a)
+            assert np.array_equal(motors, composed_step(composed, b))
+            assert np.array_equal(fused.motor_command, composed.motor_command)
+            fused.step(fused.physics_steps_per_net_step)
+            composed.step(composed.physics_steps_per_net_step)
+        assert np.array_equal(fused.joint_state, composed.joint_state)
+        assert np.ptp(fused.joint_state[0]) > 0.1  # the net moved the legs
+    finally:
+        fused.close()
+        composed.close()
+
+
+def composed_step(world, net) -> np.ndarray:
+    motors = net.step(world.sense())
+    world.act(motors)
+    return motors
+
+
+def test_noise_rows_are_one_draw_per_update_from_the_trials_generator():
+    """Noise drawn a block of updates at a time: row by row the numbers one draw of
+    sensors + motors per update would give, sensors first."""
+    noisy, quiet = make_world("hexapod", noise=0.03), make_world("hexapod", noise=0.0)
+    noisy.reset(None, np.random.default_rng(8))
+    quiet.reset(None, np.random.default_rng(8))
+    reference = np.random.default_rng(8)
+    n = noisy.n_sensors
+    try:
+        clean = quiet.sense().copy()
+        for _ in range(300):
+            draw = reference.standard_normal(n + noisy.n_motors) * 0.03
+            assert np.array_equal(noisy.sense(), clean + draw[:n])
+            noisy.act(np.zeros(noisy.n_motors))  # the robot is not stepped: angles stay
+            assert np.array_equal(noisy.motor_command, np.clip(draw[n:], -1.0, 1.0))
+    finally:
+        noisy.close()
+        quiet.close()
