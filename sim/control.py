@@ -27,6 +27,7 @@ import numba
 import numpy as np
 
 from nets.kernel import step_net
+from nets.layout import N_OUTPUTS
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -92,9 +93,11 @@ def control_step(
 ) -> int:
     """A whole net update: :func:`sensor_values`, one step of the net packed in
     ``net_floats``/``net_ints`` (:mod:`nets.layout`) on them, its outputs into ``motors``,
-    and :func:`servo_targets` of those. Returns the net kernel's status (0, or -1 for a
-    sensor vector of the wrong size, and then nothing after the sensors is written)."""
+    and :func:`servo_targets` of those. Returns 0, or -1 (nothing written but the
+    sensors) for a net with other numbers of inputs or outputs than the sensors and motors."""
     sensor_values(angles, readings, joint_map, slots, noise, row, noisy, sensors)
+    if net_ints[N_OUTPUTS] != motors.shape[0]:  # the net kernel writes every output
+        return -1
     status = step_net(sensors, net_floats, net_ints, motors)
     if status == 0:
         servo_targets(motors, joint_map, noise, row, noisy, command, targets)

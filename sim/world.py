@@ -450,7 +450,9 @@ class World:
             self.motor_command,
             self._targets,
         ):
-            raise ValueError(f"net has not {self.n_sensors} inputs and {self.n_motors} outputs")
+            raise ValueError(
+                f"a net for {self.name} needs {self.n_sensors} inputs and {self.n_motors} outputs"
+            )
         self._next_noise_row()
         self._send_targets(self._targets)
         return motors

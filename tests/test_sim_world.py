@@ -145,3 +145,21 @@ def test_noise_rows_are_one_draw_per_update_from_the_trials_generator():
     finally:
         noisy.close()
         quiet.close()
+
+
+def test_update_with_a_net_of_another_interface_is_refused():
+    """Too many outputs, too few inputs: refused before the net kernel writes anything."""
+    from nets import Net, Neuron, compile_net
+
+    def net(inputs: int, outputs: int) -> Net:
+        ids = range(1, inputs + outputs + 1)
+        return Net(tuple(Neuron(i, "input" if i <= inputs else "output") for i in ids))
+
+    world = make_world("rail:hind")
+    try:
+        world.reset()
+        for wrong in (net(4, 5), net(3, 3), net(24, 18)):
+            with pytest.raises(ValueError, match="needs 4 inputs and 3 outputs"):
+                world.update(compile_net(wrong))
+    finally:
+        world.close()
