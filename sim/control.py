@@ -11,7 +11,7 @@ net's own step, and :func:`servo_targets`).
 
 The arithmetic is the numpy code's, operation for operation, in IEEE double precision
 without fused multiply-add (numba compiles it as written), so the numbers are the same:
-sensor = (angle - centre) / half_span + noise; command = min(max(motor + noise, -1), 1);
+sensor = (angle - centre) / half_span + noise; command = max(min(motor + noise, 1), -1);
 target = command * half_span + centre.
 
 Shapes: ``joint_map`` is (2, joints), rows centre and half span (motor value -1 maps to
