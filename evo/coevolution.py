@@ -37,7 +37,6 @@ import numpy as np
 from evo.coevolution_setup import POPULATIONS, coupling_rule
 from evo.config import Restrictions, RunConfig
 from evo.control import control_text
-from evo.evaluate import TrialReport, fitness_of
 from evo.population import Individual, initial_population, reproduce, selection_rng
 from evo.run import Evolution, lineage_row
 from evo.selection import select
@@ -204,11 +203,9 @@ class Coevolution(Evolution):
         return hexapods
 
     @staticmethod
-    def _fitness(
-        ind: Individual, reports: list[TrialReport], weights: dict[str, float], config: RunConfig
-    ) -> tuple[float, dict[str, float], str | None]:
+    def charge(raw: float, ind: Individual, config: RunConfig) -> float:
         """A team's fitness: the weighted terms; costs are charged to members, not teams."""
-        return fitness_of(reports, weights, (0, 0), 0.0, 0.0)
+        return raw
 
     def credit(self, teams: list[Team], hexapods: list[Individual], config: RunConfig) -> None:
         """Each member's fitness: mean over the teams crediting it, minus its own costs."""
@@ -220,13 +217,24 @@ class Coevolution(Evolution):
                 done = [team for team in own if not team.failed]
                 if not done:
                     reason = "; ".join(t.error or "" for t in own) or "in no team"
-                    credited.append(replace(ind, fitness=math.nan, terms={}, error=reason))
+                    credited.append(
+                        replace(ind, fitness=math.nan, raw_fitness=math.nan, terms={}, error=reason)
+                    )
                     continue
                 hidden, synapses = ind.net.size
                 cost = config.cost.neuron * hidden + config.cost.synapse * synapses
                 terms = {k: float(np.mean([team.terms[k] for team in done])) for k in done[0].terms}
-                fitness = float(np.mean([team.fitness for team in done])) - cost
-                credited.append(replace(ind, fitness=fitness, terms=terms, error=None))
+                raw = float(np.mean([team.fitness for team in done]))
+                credited.append(
+                    replace(
+                        ind,
+                        fitness=raw - cost,
+                        raw_fitness=raw,
+                        terms=terms,
+                        error=None,
+                        evaluations=ind.evaluations + 1,
+                    )
+                )
             state.populations[name] = credited
 
     # ---- recording ---------------------------------------------------------------------

@@ -17,6 +17,7 @@ from typing import Any
 from evo.schedule import Schedule, value_at
 
 WORLDS_WITHOUT_PHYSICS = ("none", "none:hexapod")
+REEVALUATE_CHOICES = ("always", "average", "never")
 
 
 def option(
@@ -130,6 +131,11 @@ class Population:
     """Poisson means from fitness gaps (EvoSun) or from ranks."""
     keep_best: int = option(1, min=0)
     """Elitism: the best this many individuals always survive."""
+    reevaluate: str = option("always", choices=REEVALUATE_CHOICES)
+    """Survivors are evaluated again every generation on new trials ('always', EvoSun),
+    the same with their fitness the mean over all their evaluations ('average'), or keep
+    the fitness of their first evaluation ('never': only new individuals cost trials).
+    Single-population runs only: a co-evolution evaluates every team afresh."""
     min_size: int = option(5, min=1)
     """Lower bound on the population size; missing places go to the best."""
     max_size: int = option(100, min=1)

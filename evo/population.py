@@ -34,9 +34,15 @@ class Individual:
     born: int
     """Generation in which it was created."""
     fitness: float = math.nan
-    """Fitness of the latest evaluation (NaN before evaluation or if it failed)."""
+    """Fitness used by selection: ``raw_fitness`` minus the size costs (NaN before
+    evaluation or if it failed)."""
+    raw_fitness: float = math.nan
+    """The weighted fitness terms without size costs; with ``population.reevaluate``
+    'average' the mean over all ``evaluations`` of this individual."""
+    evaluations: int = 0
+    """How many times the individual has been evaluated (``raw_fitness`` covers them)."""
     terms: dict[str, float] = field(default_factory=dict)
-    """Mean fitness terms of the latest evaluation."""
+    """Mean fitness terms of the latest evaluation (of all of them with 'average')."""
     error: str | None = None
     """Why the latest evaluation failed, if it did."""
 

@@ -166,19 +166,25 @@ class Evolution:
     def evaluate(
         self, population: list[Individual], config: RunConfig, generation: int
     ) -> tuple[list[Individual], int]:
-        jobs = generation_jobs(population, config, generation)
-        reports: dict[int, list[TrialReport]] = {ind.id: [] for ind in population}
+        """The population with this generation's fitness, and the number of trials run.
+
+        Who is evaluated follows ``population.reevaluate`` (see :func:`needs_trials`); an
+        individual that is not keeps its raw fitness, charged this generation's costs."""
+        mode = config.population.reevaluate
+        due = [ind for ind in population if needs_trials(ind, mode)]
+        jobs = generation_jobs(due, config, generation)
+        reports: dict[int, list[TrialReport]] = {ind.id: [] for ind in due}
         best = -math.inf
         bar = self._bar(len(jobs), generation)
         per_individual = len(config.scenarios) * config.trials
-        by_id = {ind.id: ind for ind in population}
+        by_id = {ind.id: ind for ind in due}
         weights = weights_of(config)
         for report in self.evaluator.run(jobs):
             reports[report.individual].append(report)
             if len(reports[report.individual]) == per_individual and bar is not None:
-                value, _, _ = self._fitness(
-                    by_id[report.individual], reports[report.individual], weights, config
-                )
+                ind = by_id[report.individual]
+                value, _, _ = self._fitness(ind, reports[report.individual], weights, config)
+                value = self.charge(value, ind, config)
                 if math.isfinite(value) and value > best:
                     best = value
                     bar.set_postfix_str(f"best {best:.4g}", refresh=False)
@@ -188,17 +194,49 @@ class Evolution:
             bar.close()
         evaluated = []
         for ind in population:
-            value, terms, error = self._fitness(ind, reports[ind.id], weights, config)
+            if ind.id not in reports:
+                evaluated.append(replace(ind, fitness=self.charge(ind.raw_fitness, ind, config)))
+                continue
+            raw, terms, error = self._fitness(ind, reports[ind.id], weights, config)
             if error:
                 self.event(f"generation {generation}: {self.unit} {ind.id} failed: {error}")
-            evaluated.append(replace(ind, fitness=value, terms=terms, error=error))
+                evaluated.append(
+                    replace(
+                        ind,
+                        fitness=math.nan,
+                        raw_fitness=math.nan,
+                        terms=terms,
+                        error=error,
+                        evaluations=ind.evaluations + 1,
+                    )
+                )
+                continue
+            if mode == "average" and ind.evaluations > 0:
+                raw, terms = running_mean(ind, raw, terms)
+            evaluated.append(
+                replace(
+                    ind,
+                    fitness=self.charge(raw, ind, config),
+                    raw_fitness=raw,
+                    terms=terms,
+                    error=None,
+                    evaluations=ind.evaluations + 1,
+                )
+            )
         return evaluated, len(jobs)
 
     @staticmethod
     def _fitness(
         ind: Individual, reports: list[TrialReport], weights: dict[str, float], config: RunConfig
     ) -> tuple[float, dict[str, float], str | None]:
-        return fitness_of(reports, weights, ind.net.size, config.cost.neuron, config.cost.synapse)
+        """(raw fitness without size costs, mean terms, error) of one evaluation."""
+        return fitness_of(reports, weights, ind.net.size, 0.0, 0.0)
+
+    @staticmethod
+    def charge(raw: float, ind: Individual, config: RunConfig) -> float:
+        """The fitness selection sees: ``raw`` minus the individual's size costs."""
+        hidden, synapses = ind.net.size
+        return float(raw - config.cost.neuron * hidden - config.cost.synapse * synapses)
 
     def _bar(self, total: int, generation: int):  # noqa: ANN202 - tqdm or None
         if not self.progress:
@@ -316,6 +354,22 @@ class Evolution:
             write_replay(self.store, self.state)
         except KeyboardInterrupt:
             self.echo("ens3: replay skipped")
+
+
+def needs_trials(ind: Individual, mode: str) -> bool:
+    """Whether ``ind`` is evaluated this generation under ``population.reevaluate`` ``mode``:
+    always, except that with 'never' an individual evaluated before (and not failed)
+    keeps its fitness."""
+    return mode != "never" or ind.evaluations == 0 or ind.failed
+
+
+def running_mean(
+    ind: Individual, raw: float, terms: dict[str, float]
+) -> tuple[float, dict[str, float]]:
+    """Raw fitness and terms averaged over the earlier evaluations of ``ind`` and this one."""
+    n = ind.evaluations
+    mean_terms = {k: (ind.terms.get(k, v) * n + v) / (n + 1) for k, v in terms.items()}
+    return (ind.raw_fitness * n + raw) / (n + 1), mean_terms
 
 
 def lineage_row(ind: Individual) -> dict:

@@ -70,6 +70,13 @@ def check_semantics(config: RunConfig, *, file: str | Path) -> None:
             file=file,
             key="world_options",
         )
+    if config.coevolution.enabled and config.population.reevaluate != "always":
+        raise InputError(
+            "a co-evolution evaluates every team afresh each generation; "
+            "population.reevaluate must be 'always'",
+            file=file,
+            key="population.reevaluate",
+        )
     known = scenario_names(config.world)
     for index, name in enumerate(config.scenarios):
         if name not in known:

@@ -210,6 +210,7 @@ def test_status_lists_the_four_populations(tmp_path):
         (("coupling: [seed:coupling-ipsilateral]", "coupling: [seed:empty]"), "coupling[0]", ""),
         (("partners: best", "partners: bets"), "coevolution.partners", "best"),
         (("  teams: 2", "  teams: 0"), "coevolution.teams", ">= 1"),
+        (("keep_best: 1}", "keep_best: 1, reevaluate: never}"), "reevaluate", "afresh"),
     ],
 )
 def test_bad_coevolution_config_names_the_key(tmp_path, change, key, message):

@@ -87,6 +87,66 @@ def test_parents_are_re_evaluated_every_generation(tmp_path):
     assert len(lineage) - 1 == max(ind.id for ind in state.population)
 
 
+def test_raw_fitness_is_fitness_before_size_costs(tmp_path):
+    extra = "cost: {neuron: 0.03, synapse: 0.01}\n"
+    state = evolve(config(tmp_path, generations=3, extra=extra), tmp_path / "run")
+    for ind in state.population:
+        hidden, synapses = ind.net.size
+        assert ind.raw_fitness - 0.03 * hidden - 0.01 * synapses == pytest.approx(ind.fitness)
+        assert ind.evaluations == state.generation - ind.born + 1
+
+
+def test_reevaluate_never_evaluates_only_new_individuals(tmp_path):
+    never = {"population": {"size": 16, "reevaluate": "never"}}
+    state = evolve(config(tmp_path, generations=4), tmp_path / "run", overrides=never)
+    rows = log_without_seconds(tmp_path / "run")
+    per_individual = 2 * 2  # scenarios x trials
+    newborn = [int(r["population"]) for r in rows]  # generation 0: everyone is new
+    assert int(rows[0]["evaluations"]) == newborn[0] * per_individual
+    lineage = (tmp_path / "run" / "lineage.csv").read_text().splitlines()[1:]
+    born = [int(line.split(",")[2]) for line in lineage]
+    for row in rows[1:]:
+        g = int(row["generation"])
+        assert int(row["evaluations"]) == born.count(g) * per_individual
+    assert all(ind.evaluations == 1 for ind in state.population)
+    old = [ind for ind in state.population if ind.born < state.generation]
+    assert old, "some individual survived"
+
+
+def test_reevaluate_average_keeps_the_mean_of_every_evaluation(tmp_path):
+    always = evolve(config(tmp_path, generations=3), tmp_path / "always")
+    mean = {"population": {"size": 16, "reevaluate": "average"}}
+    average = evolve(config(tmp_path, generations=3), tmp_path / "average", overrides=mean)
+    # the same trials are run (and selection differs only from generation 1's choice on)
+    assert (
+        log_without_seconds(tmp_path / "always")[0] == log_without_seconds(tmp_path / "average")[0]
+    )
+    veteran = max(average.population, key=lambda ind: ind.evaluations)
+    assert veteran.evaluations == average.generation - veteran.born + 1 > 1
+    lineage = tmp_path / "average" / "lineage.csv"
+    first = {
+        int(line.split(",")[0]): float(line.split(",")[-1])
+        for line in lineage.read_text().splitlines()[1:]
+    }
+    assert veteran.raw_fitness != first[veteran.id]  # later evaluations moved the mean
+    assert always.generation == average.generation
+
+
+def test_reevaluate_never_run_is_the_same_for_one_and_two_workers(tmp_path):
+    never = {"population": {"size": 16, "reevaluate": "never"}}
+    evolve(config(tmp_path, generations=3), tmp_path / "one", jobs=1, overrides=never)
+    evolve(config(tmp_path, generations=3), tmp_path / "two", jobs=2, overrides=never)
+    assert_same_run(tmp_path / "one", tmp_path / "two")
+
+
+def test_reevaluate_average_resumes_to_the_same_result(tmp_path):
+    mean = {"population": {"size": 16, "reevaluate": "average"}}
+    evolve(config(tmp_path, generations=5), tmp_path / "full", overrides=mean)
+    evolve(config(tmp_path, generations=5), tmp_path / "part", overrides={**mean, "generations": 2})
+    resume(tmp_path / "part", generations=5)
+    assert_same_run(tmp_path / "full", tmp_path / "part")
+
+
 def test_same_seed_same_run_and_other_seed_other_run(tmp_path):
     a = evolve(config(tmp_path), tmp_path / "a")
     b = evolve(config(tmp_path), tmp_path / "b")
