@@ -18,7 +18,12 @@ pytest.importorskip("cma")
 from benchmarks import compare  # noqa: E402
 from benchmarks.peers.cma_adapter import CmaMethod, CmaSettings, FixedNet  # noqa: E402
 from benchmarks.peers.common import TASKS, run_method  # noqa: E402
-from benchmarks.peers.ens3_adapter import Ens3Method  # noqa: E402
+from benchmarks.peers.ens3_adapter import (  # noqa: E402
+    Ens3Method,
+    Ens3Settings,
+    direct_seed,
+    seed_nets,
+)
 from benchmarks.peers.neat_adapter import (  # noqa: E402
     NeatMethod,
     NeatSettings,
@@ -34,7 +39,17 @@ BUDGET = 61
 """Not a multiple of the task's 2 trials per net: the last trial must stay unused."""
 
 
-@pytest.mark.parametrize("method", [Ens3Method(), NeatMethod(), CmaMethod()], ids=str)
+ENS3_VARIANTS = [
+    Ens3Method(Ens3Settings(reevaluate="never"), name="ens3-never"),
+    Ens3Method(Ens3Settings(reevaluate="average", seed_net="direct"), name="ens3-average-direct"),
+    Ens3Method(Ens3Settings(cost_synapse=0.01, cost_start=0.5), name="ens3-late-cost"),
+    Ens3Method(Ens3Settings(cost_neuron=0.02, cost_plateau=2), name="ens3-plateau-cost"),
+]
+
+
+@pytest.mark.parametrize(
+    "method", [Ens3Method(), *ENS3_VARIANTS, NeatMethod(), CmaMethod()], ids=str
+)
 def test_adapter_respects_budget_and_scores_every_net_it_reports(method) -> None:
     with Evaluator(1) as evaluator:
         result = run_method(method, TASK, budget=BUDGET, seed=3, evaluator=evaluator)
@@ -137,3 +152,38 @@ def test_verdict_fails_the_goal_when_ens3_fits_better_but_its_net_is_larger() ->
     assert "best peer (cma)" in text and "-> met" in text and "-> NOT met" in text
     rows[0] = row("ens3", 2.0, 1, 10)
     assert "goal met" in compare.verdict(rows)
+
+
+def test_direct_seed_wires_every_input_to_every_output_from_the_run_seed() -> None:
+    net = direct_seed("rail:hind", 1.5, seed=4)
+    assert {(s.source, s.target) for s in net.synapses} == {
+        (i.id, o.id) for i in net.inputs for o in net.outputs
+    }
+    assert net == direct_seed("rail:hind", 1.5, seed=4) != direct_seed("rail:hind", 1.5, seed=5)
+    (empty,) = seed_nets(TASK, Ens3Settings(), seed=4)
+    assert not empty.synapses and len(empty.inputs) == 4
+
+
+def test_costs_act_on_selection_only_and_late_costs_let_nets_grow_first() -> None:
+    """Generation 0 is recorded alike with and without costs (the recorded fitness has
+    none); huge costs from the start keep nets smaller than costs switched on late."""
+    runs = {}
+    for name, settings in {
+        "free": Ens3Settings(),
+        "costly": Ens3Settings(cost_synapse=5.0),
+        "late": Ens3Settings(cost_synapse=5.0, cost_start=0.6),
+    }.items():
+        with Evaluator(1) as evaluator:
+            runs[name] = run_method(
+                Ens3Method(settings), TASK, budget=120, seed=2, evaluator=evaluator
+            ).evaluations
+    first = Ens3Settings().population_size
+    assert runs["free"][:first] == runs["costly"][:first] == runs["late"][:first]
+    assert any(e.synapses for e in runs["costly"][:first])
+    early = slice(first, 30)  # after the first selection, before the late costs start
+
+    def grown(evaluations):
+        return sum(e.synapses for e in evaluations)
+
+    assert grown(runs["costly"][early]) < grown(runs["late"][early])
+    assert runs["late"][early] == runs["free"][early]

@@ -14,8 +14,9 @@ variation adds as many synapses and neurons on average as on the rail leg.
 
 from __future__ import annotations
 
+import math
 import tempfile
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -35,10 +36,16 @@ from evo.config import (
     Variation,
     WeightChange,
 )
+from evo.evaluate import TrialReport
 from evo.population import Individual
-from evo.run import Evolution, start_run
-from evo.setup import Prepared, check_semantics, resolve_seeds
-from evo.tasks import interface_of
+from evo.run import Evolution, needs_trials, start_run
+from evo.setup import Prepared, check_semantics
+from evo.tasks import interface_of, interface_world
+from nets import Net, Synapse
+from nets.seeds.basic import empty
+
+DIRECT_SEED_STREAM = 7
+"""SeedSequence word of the 'direct' seed net's weights (apart from the engine's streams)."""
 
 CONFIG_SOURCE = "<benchmarks/compare.py>"
 """Stands in for a config file name in the engine's error messages."""
@@ -74,6 +81,41 @@ class Ens3Settings:
     records the fitness without it, like every other method's."""
     cost_synapse: float = 0.0
     """ENS3's size cost per synapse (selection only, as ``cost_neuron``)."""
+    cost_start: float = 0.0
+    """Share of the budget after which the size costs apply (0: from the start). The
+    thesis let nets grow freely first and switched costs on later."""
+    cost_plateau: int = 0
+    """If > 0, the costs also switch on once the best raw fitness has not improved for
+    this many generations (whichever of this and ``cost_start`` comes first)."""
+    reevaluate: str = "always"
+    """``population.reevaluate``: survivors re-evaluated every generation ('always',
+    EvoSun), re-evaluated and averaged ('average'), or never ('never'). Every trial
+    counts against the budget either way."""
+    seed_net: str = "empty"
+    """'empty' (the thesis' start: no synapses) or 'direct': every input wired to every
+    output with weights N(0, ``insert_synapse_sigma``) drawn from the run seed, as
+    NEAT's full_direct start."""
+
+
+def seed_nets(task: BenchTask, settings: Ens3Settings, seed: int) -> list[Net]:
+    """The start net of a run: the empty net, or the empty net wired input -> output."""
+    if settings.seed_net == "empty":
+        return [empty(interface_world(task.world))]
+    if settings.seed_net == "direct":
+        return [direct_seed(task.world, settings.insert_synapse_sigma, seed)]
+    raise ValueError(f"unknown seed_net {settings.seed_net!r}; expected 'empty' or 'direct'")
+
+
+def direct_seed(world: str, sigma: float, seed: int) -> Net:
+    """The empty net of ``world`` with every input wired to every output (weights N(0, sigma))."""
+    net = empty(interface_world(world))
+    rng = np.random.default_rng(np.random.SeedSequence([seed, DIRECT_SEED_STREAM]))
+    synapses = tuple(
+        Synapse(source.id, target.id, float(rng.normal(0.0, sigma)))
+        for target in net.outputs
+        for source in net.inputs
+    )
+    return replace(net, synapses=synapses, name="direct", meta={"seed": "direct"})
 
 
 def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
@@ -83,7 +125,7 @@ def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
     pairs = neurons * len(motors)  # allowed (source, target) pairs of the empty seed
     return RunConfig(
         world=task.world,
-        seeds=(SeedRef(net="seed:empty"),),
+        seeds=(SeedRef(net="seed:empty"),),  # replaced by the net of ``seed_net`` in run()
         scenarios=task.scenarios,
         steps=task.steps,
         warmup=task.warmup,
@@ -92,11 +134,12 @@ def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
         seed=seed,
         generations=None,
         fitness=dict(task.weights),
-        cost=Cost(neuron=settings.cost_neuron, synapse=settings.cost_synapse),
+        cost=Cost(neuron=0.0, synapse=0.0) if delayed_costs(settings) else full_costs(settings),
         population=Population(
             size=settings.population_size,
             pressure=settings.pressure,
             keep_best=settings.keep_best,
+            reevaluate=settings.reevaluate,
         ),
         variation=Variation(
             weight=WeightChange(
@@ -121,28 +164,84 @@ def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
     )
 
 
+def full_costs(settings: Ens3Settings) -> Cost:
+    return Cost(neuron=settings.cost_neuron, synapse=settings.cost_synapse)
+
+
+def delayed_costs(settings: Ens3Settings) -> bool:
+    """Whether the run starts without its size costs (switched on later)."""
+    costs = settings.cost_neuron > 0 or settings.cost_synapse > 0
+    return costs and (settings.cost_start > 0 or settings.cost_plateau > 0)
+
+
 class BudgetedEvolution(Evolution):
     """The engine's loop, evaluating no more than the budget allows and recording each net."""
 
-    def __init__(self, *args: Any, scorer: Scorer, task: BenchTask, **kwargs: Any) -> None:
+    def __init__(
+        self,
+        *args: Any,
+        scorer: Scorer,
+        task: BenchTask,
+        settings: Ens3Settings,
+        **kwargs: Any,
+    ) -> None:
         super().__init__(*args, **kwargs)
         self.scorer = scorer
         self.task = task
+        self.settings = settings
+        self.latest: dict[int, float] = {}
+        self.costs_on = not delayed_costs(settings)
+        self.plateau_best = -math.inf
+        self.plateau_since = 0
 
     def evaluate(
         self, population: list[Individual], config: RunConfig, generation: int
     ) -> tuple[list[Individual], int]:
-        fits = self.scorer.budget.nets_that_fit(len(population), self.task)
-        evaluated, trials = super().evaluate(population[:fits], config, generation)
+        due = [ind.id for ind in population if needs_trials(ind, config.population.reevaluate)]
+        fits = self.scorer.budget.nets_that_fit(len(due), self.task)
+        if fits < len(due):  # the last generation: only those that still fit are evaluated
+            dropped = set(due[fits:])
+            population = [ind for ind in population if ind.id not in dropped]
+            due = due[:fits]
+        self.latest: dict[int, float] = {}
+        evaluated, trials = super().evaluate(population, config, generation)
         for individual in evaluated:
-            hidden, synapses = individual.net.size
-            # the benchmark's fitness has no size cost: add back what the engine subtracted
-            fitness = (
-                individual.fitness + config.cost.neuron * hidden + config.cost.synapse * synapses
-            )
-            self.scorer.budget.used += self.task.trials_per_net
-            self.scorer.recorder.add(self.scorer.budget.used, individual.net, fitness)
+            if individual.id in self.latest:
+                # the benchmark's fitness: this evaluation's, without size costs
+                self.scorer.budget.used += self.task.trials_per_net
+                self.scorer.recorder.add(
+                    self.scorer.budget.used, individual.net, self.latest[individual.id]
+                )
         return evaluated, trials
+
+    def _fitness(
+        self,
+        ind: Individual,
+        reports: list[TrialReport],
+        weights: dict[str, float],
+        config: RunConfig,
+    ) -> tuple[float, dict[str, float], str | None]:
+        """The engine's raw fitness of one evaluation, noted for the recorder."""
+        raw, terms, error = super()._fitness(ind, reports, weights, config)
+        self.latest[ind.id] = raw
+        return raw, terms, error
+
+    def step(self, generation: int) -> None:
+        """One engine generation, switching the size costs on when their time has come."""
+        settings = self.settings
+        if delayed_costs(settings) and not self.costs_on:
+            share = self.scorer.budget.used / self.scorer.budget.limit
+            best = self.scorer.recorder.best_fitness
+            if best > self.plateau_best:
+                self.plateau_best, self.plateau_since = best, generation
+            stalled = settings.cost_plateau > 0 and (
+                generation - self.plateau_since >= settings.cost_plateau
+            )
+            if (settings.cost_start > 0 and share >= settings.cost_start) or stalled:
+                self.costs_on = True
+                self.state.config = replace(self.state.config, cost=full_costs(settings))
+                self.event(f"generation {generation}: size costs on")
+        super().step(generation)
 
     def plot(self) -> None:
         """No fitness.png: the benchmark times the method, not the run directory's figure."""
@@ -161,7 +260,6 @@ class Ens3Method:
             **asdict(self.options),
             "insert_synapse_probability": round(config.variation.insert_synapse.probability, 5),
             "insert_neuron_probability": round(config.variation.insert_neuron.probability, 5),
-            "seed_net": "seed:empty",
         }
 
     def run(self, task: BenchTask, scorer: Scorer, seed: np.random.SeedSequence) -> None:
@@ -171,7 +269,7 @@ class Ens3Method:
         check_semantics(config, file=CONFIG_SOURCE)
         prepared = Prepared(
             config=config,
-            seeds=resolve_seeds(config, file=CONFIG_SOURCE),
+            seeds=seed_nets(task, self.options, run_seed),
             config_text=f"# built in code by {CONFIG_SOURCE}\n",
         )
         with tempfile.TemporaryDirectory(prefix="ens3-compare-") as tmp:
@@ -184,6 +282,7 @@ class Ens3Method:
                 echo=lambda line: None,
                 scorer=scorer,
                 task=task,
+                settings=self.options,
             )
             generation = 0
             while scorer.budget.nets_that_fit(1, task) > 0:
