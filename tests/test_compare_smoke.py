@@ -160,6 +160,8 @@ def test_direct_seed_wires_every_input_to_every_output_from_the_run_seed() -> No
         (i.id, o.id) for i in net.inputs for o in net.outputs
     }
     assert net == direct_seed("rail:hind", 1.5, seed=4) != direct_seed("rail:hind", 1.5, seed=5)
+    nets = seed_nets(TASK, Ens3Settings(seed_net="direct", population_size=6), seed=4)
+    assert len({n.synapses for n in nets}) == 6  # one start net per individual, all different
     (empty,) = seed_nets(TASK, Ens3Settings(), seed=4)
     assert not empty.synapses and len(empty.inputs) == 4
 

@@ -92,9 +92,9 @@ class Ens3Settings:
     EvoSun), re-evaluated and averaged ('average'), or never ('never'). Every trial
     counts against the budget either way."""
     seed_net: str = "empty"
-    """'empty' (the thesis' start: no synapses) or 'direct': every input wired to every
-    output with weights N(0, ``insert_synapse_sigma``) drawn from the run seed, as
-    NEAT's full_direct start."""
+    """'empty' (the thesis' start: no synapses) or 'direct': as NEAT's full_direct
+    start, generation 0 is ``population_size`` seed nets, each with every input wired to
+    every output and its own weights N(0, ``insert_synapse_sigma``) from the run seed."""
 
 
 def seed_nets(task: BenchTask, settings: Ens3Settings, seed: int) -> list[Net]:
@@ -102,14 +102,19 @@ def seed_nets(task: BenchTask, settings: Ens3Settings, seed: int) -> list[Net]:
     if settings.seed_net == "empty":
         return [empty(interface_world(task.world))]
     if settings.seed_net == "direct":
-        return [direct_seed(task.world, settings.insert_synapse_sigma, seed)]
+        return [
+            direct_seed(task.world, settings.insert_synapse_sigma, seed, k)
+            for k in range(settings.population_size)
+        ]
     raise ValueError(f"unknown seed_net {settings.seed_net!r}; expected 'empty' or 'direct'")
 
 
-def direct_seed(world: str, sigma: float, seed: int) -> Net:
-    """The empty net of ``world`` with every input wired to every output (weights N(0, sigma))."""
+def direct_seed(world: str, sigma: float, seed: int, index: int = 0) -> Net:
+    """The empty net of ``world`` with every input wired to every output (weights N(0, sigma)).
+
+    The weights come from (run seed, ``index``): each seed net of a run has its own."""
     net = empty(interface_world(world))
-    rng = np.random.default_rng(np.random.SeedSequence([seed, DIRECT_SEED_STREAM]))
+    rng = np.random.default_rng(np.random.SeedSequence([seed, DIRECT_SEED_STREAM, index]))
     synapses = tuple(
         Synapse(source.id, target.id, float(rng.normal(0.0, sigma)))
         for target in net.outputs
