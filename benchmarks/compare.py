@@ -45,7 +45,7 @@ DEFAULT_METHODS = ("ens3", "neat", "cma")
 ENS3_VARIANTS = ("ens3", "ens3-cost")
 PEERS = ("neat", "cma")
 COLORS = {"ens3": "tab:red", "ens3-cost": "tab:orange", "neat": "tab:blue", "cma": "tab:green"}
-ENS3_COST = {"cost_neuron": 0.02, "cost_synapse": 0.005}
+ENS3_COST = {"cost_neuron": 0.02, "cost_synapse": 0.01}
 """ens3-cost: ENS3 with EvoSun-style size costs in its selection (not in the recorded fitness)."""
 PEER_PACKAGES = {"neat": "neat-python", "cma": "cma"}
 """Import name -> distribution name of the optional peers."""
@@ -256,8 +256,9 @@ def markdown(
         "All methods are scored by the same ens3 evaluator (`evo.evaluate.run_job`): same "
         "scenarios, steps, noise, trial seeds (`trial_seed(run seed, generation, individual, "
         "scenario, trial)`) and fitness weights; **one evaluation = one trial**, and every "
-        "trial a method asks for counts against its budget (ENS3 and NEAT re-evaluate their "
-        "survivors every generation, and pay for it). Fitness values are medians "
+        "trial a method asks for counts against its budget, re-evaluations included (NEAT "
+        "re-evaluates its elites every generation; ENS3's `reevaluate` setting below says "
+        "whether it re-evaluates its survivors). Fitness values are medians "
         "[first quartile, third quartile] over seeds. *Best* is the best fitness any evaluated "
         "net reached; *re-test* is that net's mean fitness on 3 held-out trial sets (the same "
         "for every method, not counted in the budget) - the honest number, since *best* is a "

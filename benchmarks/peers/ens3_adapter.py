@@ -1,15 +1,18 @@
 """ENS3 through the project's own engine: a run config built in code, :class:`evo.run.Evolution`.
 
 The run lives in a temporary run directory (the engine checkpoints every generation).
-The only change to the engine's loop is at the budget: :class:`BudgetedEvolution`
-evaluates no more of a generation than still fits (the last generation may be cut
-short) and hands every evaluated individual to the benchmark's recorder. ENS3 evaluates
-every individual of every generation, parents included (fitness is noisy), and each of
-those trials is charged to the budget like any other.
+:class:`BudgetedEvolution` changes the engine's loop at the budget only: it evaluates no
+more of a generation than still fits (the last generation may be cut short), hands
+every evaluation to the benchmark's recorder (the engine's raw fitness, without size
+costs, like every other method's), and switches the size costs on when
+``cost_start`` / ``cost_plateau`` say so. Whether survivors are evaluated again is the
+engine's ``population.reevaluate``; every trial run is charged to the budget.
 
-Operator settings are configs/quickstart.yaml's; for a larger interface (the hexapod's
-24 sensors and 18 motors) the per-pair insertion probabilities are scaled so that a
-variation adds as many synapses and neurons on average as on the rail leg.
+Operator settings are configs/quickstart.yaml's except where a field says otherwise
+(tuned on seeds 101-110, not the table's; compare.md's notes list what was tried); for
+a larger interface (the hexapod's 24 sensors and 18 motors) the per-pair insertion
+probabilities are scaled so that a variation adds as many synapses and neurons on
+average as on the rail leg.
 """
 
 from __future__ import annotations
@@ -72,8 +75,11 @@ class Ens3Settings:
     insert_synapse_sigma: float = 1.5
     new_neurons_per_variation: float = 0.28
     """Mean neurons an insertion adds: 0.04 per neuron on the rail leg (7 neurons)."""
-    connectivity: float = 0.5
-    max_hidden: int = 4
+    connectivity: float = 0.25
+    """Chance of each synapse to and from a new neuron (quickstart: 0.5; 0.25 keeps a new
+    neuron's wiring sparse, which did better on the tuning seeds, see compare.md)."""
+    max_hidden: int = 2
+    """Quickstart: 5 (the previous benchmark: 4); tuned with ``connectivity``."""
     delete_synapse_probability: float = 0.04
     delete_neuron_probability: float = 0.04
     cost_neuron: float = 0.0
@@ -87,10 +93,11 @@ class Ens3Settings:
     cost_plateau: int = 0
     """If > 0, the costs also switch on once the best raw fitness has not improved for
     this many generations (whichever of this and ``cost_start`` comes first)."""
-    reevaluate: str = "always"
+    reevaluate: str = "never"
     """``population.reevaluate``: survivors re-evaluated every generation ('always',
-    EvoSun), re-evaluated and averaged ('average'), or never ('never'). Every trial
-    counts against the budget either way."""
+    EvoSun), re-evaluated and averaged ('average'), or never ('never': each net costs
+    its trials once, so the budget buys about twice as many new nets; best on the tuning
+    seeds). Every trial counts against the budget either way."""
     seed_net: str = "empty"
     """'empty' (the thesis' start: no synapses) or 'direct': as NEAT's full_direct
     start, generation 0 is ``population_size`` seed nets, each with every input wired to
