@@ -45,8 +45,9 @@ DEFAULT_METHODS = ("ens3", "neat", "cma")
 ENS3_VARIANTS = ("ens3", "ens3-cost")
 PEERS = ("neat", "cma")
 COLORS = {"ens3": "tab:red", "ens3-cost": "tab:orange", "neat": "tab:blue", "cma": "tab:green"}
-ENS3_COST = {"cost_neuron": 0.02, "cost_synapse": 0.01}
-"""ens3-cost: ENS3 with EvoSun-style size costs in its selection (not in the recorded fitness)."""
+ENS3_COST = {"cost_neuron": 0.02, "cost_synapse": 0.01, "connectivity": 0.25, "max_hidden": 2}
+"""ens3-cost: ENS3 with EvoSun-style size costs in its selection (not in the recorded
+fitness) and sparser, fewer inserted neurons (the best of the tuning runs, see compare.md)."""
 PEER_PACKAGES = {"neat": "neat-python", "cma": "cma"}
 """Import name -> distribution name of the optional peers."""
 NOTES_MARKER = "<!-- notes: text below this line is kept when the table is regenerated -->"

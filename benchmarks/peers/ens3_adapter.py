@@ -75,11 +75,10 @@ class Ens3Settings:
     insert_synapse_sigma: float = 1.5
     new_neurons_per_variation: float = 0.28
     """Mean neurons an insertion adds: 0.04 per neuron on the rail leg (7 neurons)."""
-    connectivity: float = 0.25
-    """Chance of each synapse to and from a new neuron (quickstart: 0.5; 0.25 keeps a new
-    neuron's wiring sparse, which did better on the tuning seeds, see compare.md)."""
-    max_hidden: int = 2
-    """Quickstart: 5 (the previous benchmark: 4); tuned with ``connectivity``."""
+    connectivity: float = 0.5
+    """Chance of each synapse to and from a new neuron (ens3-cost: 0.25)."""
+    max_hidden: int = 4
+    """Quickstart: 5 (ens3-cost: 2)."""
     delete_synapse_probability: float = 0.04
     delete_neuron_probability: float = 0.04
     cost_neuron: float = 0.0
