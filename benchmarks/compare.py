@@ -235,7 +235,17 @@ def code_version() -> str:
         return done.stdout.strip() if done.returncode == 0 else ""
 
     commit = git("rev-parse", "--short", "HEAD") or "unknown"
-    dirty = git("status", "--porcelain", "--", "evo", "nets", "sim", "scenarios", "benchmarks")
+    dirty = git(
+        "status",
+        "--porcelain",
+        "--",
+        "evo",
+        "nets",
+        "sim",
+        "scenarios",
+        "benchmarks",
+        ":!benchmarks/results",  # the files being written are not the code that ran
+    )
     return commit + (" + uncommitted changes" if dirty else "")
 
 
