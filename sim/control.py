@@ -61,9 +61,10 @@ def servo_targets(
     noisy: bool,
     command: np.ndarray,
     targets: np.ndarray,
-) -> None:
+) -> int:
     """Motor values plus their noise (the row's last ``len(motors)`` values), clipped to
-    [-1, 1] into ``command`` (NaN stays NaN, as with numpy), and the joint targets."""
+    [-1, 1] into ``command`` (NaN stays NaN, as with numpy), and the joint targets.
+    Returns the noise row of the next update (the next row, or the same without noise)."""
     first = noise.shape[1] - motors.shape[0]
     for j in range(motors.shape[0]):
         value = motors[j] + noise[row, first + j] if noisy else motors[j]
@@ -73,6 +74,7 @@ def servo_targets(
             value = -1.0
         command[j] = value
         targets[j] = value * joint_map[1, j] + joint_map[0, j]
+    return row + 1 if noisy else row
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -93,12 +95,12 @@ def control_step(
 ) -> int:
     """A whole net update: :func:`sensor_values`, one step of the net packed in
     ``net_floats``/``net_ints`` (:mod:`nets.layout`) on them, its outputs into ``motors``,
-    and :func:`servo_targets` of those. Returns 0, or -1 (nothing written but the
-    sensors) for a net with other numbers of inputs or outputs than the sensors and motors."""
+    and :func:`servo_targets` of those. Returns the noise row of the next update, or -1
+    (nothing written but the sensors) for a net with other numbers of inputs or outputs
+    than the sensors and motors."""
     sensor_values(angles, readings, joint_map, slots, noise, row, noisy, sensors)
     if net_ints[N_OUTPUTS] != motors.shape[0]:  # the net kernel writes every output
         return -1
-    status = step_net(sensors, net_floats, net_ints, motors)
-    if status == 0:
-        servo_targets(motors, joint_map, noise, row, noisy, command, targets)
-    return status
+    if step_net(sensors, net_floats, net_ints, motors) != 0:
+        return -1
+    return servo_targets(motors, joint_map, noise, row, noisy, command, targets)

@@ -10,6 +10,9 @@ the frames it has just written. The caller transposes pybullet's per-joint and p
 tuples with ``zip`` first: flat tuples of the entries needed unbox faster than the nested
 answers (13 vs 22 us on the hexapod; 6 us for the zips). The contacts, a tuple of varying
 length, are split per foot in Python and come in as two tuples of one entry per foot.
+
+The float state a step reads lives in one buffer (:func:`state_views` lays it out), so the
+call takes one array for six.
 """
 
 from __future__ import annotations
@@ -23,6 +26,33 @@ FIXED_BASE = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
 """The base pose handed in for a robot whose body moves on slider joints (the rail)."""
 
 
+def state_size(n_joints: int, n_feet: int) -> int:
+    """Length of the state buffer of a robot with these joints (motor order) and feet."""
+    return 3 * n_joints + 7 + 9 * n_feet
+
+
+@numba.njit(cache=True)
+def state_views(
+    state: np.ndarray, n_feet: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The state buffer's parts, as views: joint state (3, joints; rows angles, velocities,
+    torques), body position (3), body orientation (quaternion xyzw), foot frames (feet, 7:
+    position then quaternion), foot normal forces and foot readings (one per foot)."""
+    n_joints = (state.shape[0] - 7 - 9 * n_feet) // 3
+    body = 3 * n_joints
+    frames = body + 7
+    forces = frames + 7 * n_feet
+    readings = forces + n_feet
+    return (
+        state[:body].reshape((3, n_joints)),
+        state[body : body + 3],
+        state[body + 3 : frames],
+        state[frames:forces].reshape((n_feet, 7)),
+        state[forces:readings],
+        state[readings:],
+    )
+
+
 @numba.njit(cache=True, error_model="numpy")
 def read_robot(
     base: tuple,
@@ -34,13 +64,8 @@ def read_robot(
     touching: tuple,
     forces: tuple,
     sliders: bool,
-    joint_state: np.ndarray,
-    body_position: np.ndarray,
-    body_orientation: np.ndarray,
-    frames: np.ndarray,
+    state: np.ndarray,
     contacts: np.ndarray,
-    foot_forces: np.ndarray,
-    readings: np.ndarray,
     rays: np.ndarray,
     zones: np.ndarray,
     params: np.ndarray,
@@ -48,18 +73,22 @@ def read_robot(
     matrices: np.ndarray,
     cast: np.ndarray,
 ) -> int:
-    """Fill the arrays from pybullet's answers and return the number of feet whose rays
-    must still be cast (:meth:`~sim.foot_sensor.FootSensors.cast_marked`).
+    """Fill the state buffer (:func:`state_views`) and ``contacts`` from pybullet's answers
+    and return the number of feet whose rays must still be cast
+    (:meth:`~sim.foot_sensor.FootSensors.cast_marked`).
 
     ``base`` is ``getBasePositionAndOrientation``'s (position, quaternion). ``angles``,
     ``velocities`` and ``torques`` are entries 0, 1 and 3 of ``getJointStates``' tuple per
     joint; with ``sliders`` the first two joints are the body's x and z slider joints (the
     rail: ``base`` is then FIXED_BASE and gives only y and the orientation), the rest the
-    joints in motor order; they go into the rows of ``joint_state``. ``places`` and
+    joints in motor order; they go into the rows of the joint state. ``places`` and
     ``turns`` are entries 4 and 5 (the link frame) of ``getLinkStates``' tuple per foot and
-    go into the rows of ``frames``. ``touching`` and ``forces`` (per foot: any contact, sum
-    of the normal forces) go into ``contacts`` and ``foot_forces``. The remaining arguments
-    are :func:`~sim.foot_sensor.read_feet`'s."""
+    go into the rows of the foot frames. ``touching`` and ``forces`` (per foot: any contact,
+    sum of the normal forces) go into ``contacts`` and the foot forces. The remaining
+    arguments are :func:`~sim.foot_sensor.read_feet`'s."""
+    joint_state, body_position, body_orientation, frames, foot_forces, readings = state_views(
+        state, contacts.shape[0]
+    )
     position, orientation = base
     for i in range(3):
         body_position[i] = position[i]

@@ -59,6 +59,8 @@ class TrialLog:
         """A joint this fast (rad/s), or NaN, means the physics has blown up."""
         self.lowest = lowest
         """The body or a foot at or below this height (or NaN) has fallen through the ground."""
+        self._limits = np.array([max_velocity, lowest])
+        """Both limits in one array: one argument of the compiled call instead of two floats."""
         self.joints = np.zeros((steps, 3, n_joints))
         self.angles, self.velocities, self.torques = self.joints.transpose(1, 0, 2)
         # two rows of zeros first: the motors "before" the trial, for the second difference
@@ -92,8 +94,7 @@ class TrialLog:
             contacts,
             body,
             feet_z,
-            self.max_velocity,
-            self.lowest,
+            self._limits,
             self.joints,
             self.motors,
             self.contacts,
@@ -149,14 +150,15 @@ def _keep(
     contacts: np.ndarray,
     body: np.ndarray,
     feet_z: np.ndarray,
-    max_velocity: float,
-    lowest: float,
+    limits: np.ndarray,
     log_joints: np.ndarray,
     log_motors: np.ndarray,
     log_contacts: np.ndarray,
     log_body: np.ndarray,
 ) -> bool:
-    """:meth:`TrialLog.keep` (written as ``not x < limit`` so that NaN fails every test)."""
+    """:meth:`TrialLog.keep`; ``limits`` holds max_velocity and lowest (written as
+    ``not x < limit`` so that NaN fails every test)."""
+    max_velocity, lowest = limits[0], limits[1]
     for velocity in joints[1]:
         if not abs(velocity) < max_velocity:
             return False

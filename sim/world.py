@@ -57,7 +57,7 @@ from sim.robot import (
     foot_point,
     mid_posture,
 )
-from sim.state_read import FIXED_BASE, read_robot
+from sim.state_read import FIXED_BASE, read_robot, state_size, state_views
 from sim.terrain import Terrain, build_terrain
 from sim.vaam import VaamLayer
 
@@ -193,20 +193,25 @@ class World:
         self.n_sensors = len(self.sensor_labels)
         self.n_motors = len(self.motor_labels)
         self._joint_ids: list[int] = []
-        # State read after every step() (preallocated, overwritten in place).
-        self.joint_state = np.zeros((3, n_joints))
-        """Rows joint_angles, joint_velocities, joint_torques: filled in one assignment per
-        step (and logged as one row by the executor)."""
+        # State read after every step(): views into one buffer, overwritten in place.
+        self._state = np.zeros(state_size(n_joints, len(legs)))
+        """The float state read after every step, one buffer (``sim.state_read``'s layout)."""
+        (
+            self.joint_state,
+            self.body_position,
+            self.body_orientation,
+            self.foot_frames,
+            self.foot_forces,
+            self.foot_readings,
+        ) = state_views(self._state, len(legs))
+        """joint_state: rows joint_angles, joint_velocities, joint_torques (filled in one
+        call per step and logged as one row by the executor). foot_forces: the sum of the
+        contact normal forces on each foot (N). foot_frames: the tibia link frame of each
+        foot, position (x, y, z) then orientation quaternion (x, y, z, w), as
+        ``getLinkStates`` gives them."""
         self.joint_angles, self.joint_velocities, self.joint_torques = self.joint_state
-        self.body_position = np.zeros(3)
-        self.body_orientation = np.array([0.0, 0.0, 0.0, 1.0])
-        self.foot_readings = np.zeros(len(legs))
+        self.body_orientation[3] = 1.0
         self.foot_contacts = np.zeros(len(legs), dtype=bool)
-        self.foot_forces = np.zeros(len(legs))
-        """Sum of the contact normal forces on each foot (N), read after every step."""
-        self.foot_frames = np.zeros((len(legs), 7))
-        """Tibia link frame of each foot, read after every step: position (x, y, z) then
-        orientation quaternion (x, y, z, w), as ``getLinkStates`` gives them."""
         self.feet_z = self.foot_frames[:, 2]
         self._sensors = np.zeros(self.n_sensors)
         self._slots = self._sensor_slots()
@@ -413,7 +418,7 @@ class World:
         VAAM layer the net's outputs pass through it first (foot forces of the last step).
         Moves on to the next row of noise."""
         source = motors if self.vaam is None else self.vaam.apply(motors, self.foot_forces)
-        servo_targets(
+        row = servo_targets(
             np.asarray(source, dtype=np.float64),
             self._joint_map,
             self._noise,
@@ -422,7 +427,7 @@ class World:
             self.motor_command,
             self._targets,
         )
-        self._next_noise_row()
+        self._use_noise_row(row)
         self._send_targets(self._targets)
 
     def update(self, net: CompiledNet) -> np.ndarray:
@@ -435,7 +440,7 @@ class World:
             return motors
         motors = self._net_motors
         floats, ints = net.buffers
-        if control_step(
+        row = control_step(
             self.joint_angles,
             self.foot_readings,
             self._joint_map,
@@ -449,19 +454,21 @@ class World:
             motors,
             self.motor_command,
             self._targets,
-        ):
+        )
+        if row < 0:
             raise ValueError(
                 f"a net for {self.name} needs {self.n_sensors} inputs and {self.n_motors} outputs"
             )
-        self._next_noise_row()
+        self._use_noise_row(row)
         self._send_targets(self._targets)
         return motors
 
-    def _next_noise_row(self) -> None:
-        if self._noisy:
-            self._noise_row += 1
-            if self._noise_row == len(self._noise):
-                self._draw_noise()
+    def _use_noise_row(self, row: int) -> None:
+        """Make ``row`` (what the compiled act returned) the next update's row of noise,
+        drawing the next block when this one is used up."""
+        self._noise_row = row
+        if row == len(self._noise):
+            self._draw_noise()
 
     def _draw_noise(self) -> None:
         """The next NOISE_ROWS rows of noise from the trial's Generator (row by row the
@@ -557,21 +564,24 @@ class World:
         robot = self.robot
         assert robot is not None
         c, body, leg_of = self.client, robot.body_id, self._leg_of_foot
-        # every contact of the robot in one query, split per foot in Python lists
+        # every query first, then their answers unpacked
+        found = p.getContactPoints(bodyA=body, physicsClientId=c)
+        joints = p.getJointStates(body, self._state_joints, physicsClientId=c)
+        links = p.getLinkStates(body, robot.feet, physicsClientId=c)
+        base = self._base_pose()
+        # the robot's contacts split per foot in Python lists
         touching = [False] * len(leg_of)
         forces = [0.0] * len(leg_of)
-        for contact in p.getContactPoints(bodyA=body, physicsClientId=c):
+        for contact in found:
             leg = leg_of.get(contact[3])
             if leg is not None and contact[2] != body:
                 touching[leg] = True
                 forces[leg] += contact[9]
-        joints = p.getJointStates(body, self._state_joints, physicsClientId=c)
         angles, velocities, _, torques = zip(*joints, strict=True)
-        links = p.getLinkStates(body, robot.feet, physicsClientId=c)
         _, _, _, _, places, turns = zip(*links, strict=True)
         sensors = self.feet_sensors
         if read_robot(
-            self._base_pose(),
+            base,
             angles,
             velocities,
             torques,
@@ -580,13 +590,8 @@ class World:
             tuple(touching),
             tuple(forces),
             self._sliders,
-            self.joint_state,
-            self.body_position,
-            self.body_orientation,
-            self.foot_frames,  # feet_z is a view
+            self._state,
             self.foot_contacts,
-            self.foot_forces,
-            self.foot_readings,
             *sensors.kernel_args,
         ):
             sensors.cast_marked(self.foot_readings)
