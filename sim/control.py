@@ -77,27 +77,50 @@ def servo_targets(
     return row + 1 if noisy else row
 
 
+def control_size(n_sensors: int, n_motors: int) -> int:
+    """Length of the control buffer of a world with these sensors and motors."""
+    return n_sensors + 5 * n_motors
+
+
+@numba.njit(cache=True)
+def control_views(
+    control: np.ndarray, n_sensors: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The control buffer's parts, as views: the joint map (2, motors), the sensor vector,
+    the net's motor outputs, the motor commands and the servo targets (one per motor)."""
+    n_motors = (control.shape[0] - n_sensors) // 5
+    sensors = 2 * n_motors
+    motors = sensors + n_sensors
+    command = motors + n_motors
+    targets = command + n_motors
+    return (
+        control[:sensors].reshape((2, n_motors)),
+        control[sensors:motors],
+        control[motors:command],
+        control[command:targets],
+        control[targets:],
+    )
+
+
 @numba.njit(cache=True, error_model="numpy")
 def control_step(
     angles: np.ndarray,
     readings: np.ndarray,
-    joint_map: np.ndarray,
     slots: np.ndarray,
     noise: np.ndarray,
     row: int,
     noisy: bool,
-    sensors: np.ndarray,
+    control: np.ndarray,
     net_floats: np.ndarray,
     net_ints: np.ndarray,
-    motors: np.ndarray,
-    command: np.ndarray,
-    targets: np.ndarray,
 ) -> int:
-    """A whole net update: :func:`sensor_values`, one step of the net packed in
-    ``net_floats``/``net_ints`` (:mod:`nets.layout`) on them, its outputs into ``motors``,
-    and :func:`servo_targets` of those. Returns the noise row of the next update, or -1
+    """A whole net update on the control buffer (:func:`control_views`):
+    :func:`sensor_values`, one step of the net packed in ``net_floats``/``net_ints``
+    (:mod:`nets.layout`) on them, its outputs into the motor outputs, and
+    :func:`servo_targets` of those. Returns the noise row of the next update, or -1
     (nothing written but the sensors) for a net with other numbers of inputs or outputs
     than the sensors and motors."""
+    joint_map, sensors, motors, command, targets = control_views(control, slots.shape[0])
     sensor_values(angles, readings, joint_map, slots, noise, row, noisy, sensors)
     if net_ints[N_OUTPUTS] != motors.shape[0]:  # the net kernel writes every output
         return -1

@@ -91,19 +91,21 @@ class FootSensors:
         self.length = self.radius + self.range
         self.n_feet = n_feet
         self.n_rays = len(self.directions)
-        self._rays = self.directions * self.length
-        """Every ray scaled to its length, in the tibia frame."""
         self._scale = self.length / self.range
-        self._params = np.zeros(len(PARAMS))
-        """The kernel's scalars, in PARAMS order (floor and reach set by set_terrain)."""
+        self._sensor = np.zeros(sensor_size(n_feet, self.n_rays))
+        """What :func:`read_feet` reads and writes besides the frames, in one buffer
+        (:func:`sensor_views`)."""
+        self._params, self._centres, self._matrices, self._rays = sensor_views(self._sensor, n_feet)
+        """The kernel's scalars, in PARAMS order (floor and reach set by set_terrain); per
+        foot, written by read_feet: cap centre and rotation matrix; every ray scaled to its
+        length, in the tibia frame."""
+        self._rays[:] = self.directions * self.length
         self._params[OFFSET] = self.centre[2]  # the cap centre lies on the tibia's axis
         self._params[TIE] = 1e-9 * self.length
         self._params[SCALE] = self._scale
         self._params[FULL] = self.full
-        # per foot, written by read_feet: cap centre, rotation matrix, whether to cast
-        self._centres = np.zeros((n_feet, 3))
-        self._matrices = np.zeros((n_feet, 9))
         self._cast_feet = np.zeros(n_feet, dtype=np.bool_)
+        """Per foot, written by read_feet: whether its rays must be cast."""
         self._ends = np.zeros((n_feet, self.n_rays, 3))
         self.set_terrain(0.0, float("inf"), [])
 
@@ -127,14 +129,7 @@ class FootSensors:
                 zones.append([start, end])
         self._zones = np.array(zones, dtype=float).reshape(-1, 2).T.copy()
         """Row 0 the start, row 1 the end (x) of each zone where feet cast, sorted."""
-        self.kernel_args = (
-            self._rays,
-            self._zones,
-            self._params,
-            self._centres,
-            self._matrices,
-            self._cast_feet,
-        )
+        self.kernel_args = (self._sensor, self._zones, self._cast_feet)
         """What :func:`read_feet` needs after the frames, the flag and the readings."""
 
     def read(self, frames: np.ndarray, out: np.ndarray, *, cast_all: bool = False) -> None:
@@ -175,6 +170,29 @@ the plane's level, the highest z a cap centre can have and still reach terrain, 
 distance (ul) within which ray ends count as tied for lowest, range to closeness, and the
 full reading."""
 OFFSET, FLOOR, REACH, TIE, SCALE, FULL = range(len(PARAMS))
+N_PARAMS = len(PARAMS)
+
+
+def sensor_size(n_feet: int, n_rays: int) -> int:
+    """Length of the buffer :func:`read_feet` works in, for these feet and rays per foot."""
+    return N_PARAMS + 12 * n_feet + 3 * n_rays
+
+
+@numba.njit(cache=True)
+def sensor_views(
+    sensor: np.ndarray, n_feet: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The sensor buffer's parts, as views: the scalars (PARAMS order), the cap centres
+    (feet, 3), the rotation matrices (feet, 9, row-major) and the rays (rays, 3)."""
+    centres = N_PARAMS
+    matrices = centres + 3 * n_feet
+    rays = matrices + 9 * n_feet
+    return (
+        sensor[:centres],
+        sensor[centres:matrices].reshape((n_feet, 3)),
+        sensor[matrices:rays].reshape((n_feet, 9)),
+        sensor[rays:].reshape(((sensor.shape[0] - rays) // 3, 3)),
+    )
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -182,16 +200,15 @@ def read_feet(
     frames: np.ndarray,
     cast_all: bool,
     out: np.ndarray,
-    rays: np.ndarray,
+    sensor: np.ndarray,
     zones: np.ndarray,
-    params: np.ndarray,
-    centres: np.ndarray,
-    matrices: np.ndarray,
     cast: np.ndarray,
 ) -> int:
     """Readings of the feet whose rays can meet only the plane; the others are marked in
-    ``cast`` (their count is returned). Writes each foot's cap centre and rotation matrix.
-    ``cast_all`` marks every foot (the cast reference)."""
+    ``cast`` (their count is returned). Writes each foot's cap centre and rotation matrix
+    into the sensor buffer (:func:`sensor_views`). ``cast_all`` marks every foot (the cast
+    reference)."""
+    params, centres, matrices, rays = sensor_views(sensor, frames.shape[0])
     offset, floor, tie = params[OFFSET], params[FLOOR], params[TIE]
     reach = np.inf if cast_all else params[REACH]
     scale, full = params[SCALE], params[FULL]

@@ -12,7 +12,7 @@ answers (13 vs 22 us on the hexapod; 6 us for the zips). The contacts, a tuple o
 length, are split per foot in Python and come in as two tuples of one entry per foot.
 
 The float state a step reads lives in one buffer (:func:`state_views` lays it out), so the
-call takes one array for six.
+call takes one array for six (and the foot sensor's buffers three for six).
 """
 
 from __future__ import annotations
@@ -66,11 +66,8 @@ def read_robot(
     sliders: bool,
     state: np.ndarray,
     contacts: np.ndarray,
-    rays: np.ndarray,
+    sensor: np.ndarray,
     zones: np.ndarray,
-    params: np.ndarray,
-    centres: np.ndarray,
-    matrices: np.ndarray,
     cast: np.ndarray,
 ) -> int:
     """Fill the state buffer (:func:`state_views`) and ``contacts`` from pybullet's answers
@@ -111,4 +108,4 @@ def read_robot(
             frames[foot, i] = place[i]
         for i in range(4):
             frames[foot, 3 + i] = turn[i]
-    return read_feet(frames, False, readings, rays, zones, params, centres, matrices, cast)
+    return read_feet(frames, False, readings, sensor, zones, cast)

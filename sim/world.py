@@ -44,7 +44,7 @@ from nets.interface import (
 from nets.yamlio import suggest
 from scenarios.model import FLAT, ResolvedScenario, Scenario
 from sim._pybullet import pybullet as p
-from sim.control import control_step, sensor_values, servo_targets
+from sim.control import control_size, control_step, control_views, sensor_values, servo_targets
 from sim.foot_sensor import FootSensors
 from sim.loose_ground import add_loose_bed
 from sim.morphology import Morphology, load_morphology
@@ -179,8 +179,21 @@ class World:
         self.joint_low = self._ends.min(axis=1)
         self.joint_high = self._ends.max(axis=1)
         low_end, high_end = self._ends.T
-        self._joint_map = np.array([0.5 * (high_end + low_end), 0.5 * (high_end - low_end)])
-        """Rows centre and half span of each joint (``sim.control``'s joint map)."""
+        self.n_sensors = len(self.sensor_labels)
+        self.n_motors = len(self.motor_labels)
+        # What a net update reads and writes besides the state: views into one buffer.
+        self._control = np.zeros(control_size(self.n_sensors, self.n_motors))
+        """``sim.control``'s control buffer: the joint map (rows centre and half span of each
+        joint), the sensor vector, the net's motor outputs, the motor commands (noisy,
+        clipped) and the servo targets."""
+        (
+            self._joint_map,
+            self._sensors,
+            self._net_motors,
+            self.motor_command,
+            self._targets,
+        ) = control_views(self._control, self.n_sensors)
+        self._joint_map[:] = (0.5 * (high_end + low_end), 0.5 * (high_end - low_end))
         self._centre, self._half_span = self._joint_map
         bone = morph.backbone
         self._forces = [
@@ -189,9 +202,6 @@ class World:
         ]
         self._position_gains = [morph.servo.position_gain] * n_joints
         self._velocity_gains = [morph.servo.velocity_gain] * n_joints
-        self._targets = np.zeros(n_joints)
-        self.n_sensors = len(self.sensor_labels)
-        self.n_motors = len(self.motor_labels)
         self._joint_ids: list[int] = []
         # State read after every step(): views into one buffer, overwritten in place.
         self._state = np.zeros(state_size(n_joints, len(legs)))
@@ -213,10 +223,7 @@ class World:
         self.body_orientation[3] = 1.0
         self.foot_contacts = np.zeros(len(legs), dtype=bool)
         self.feet_z = self.foot_frames[:, 2]
-        self._sensors = np.zeros(self.n_sensors)
         self._slots = self._sensor_slots()
-        self._net_motors = np.zeros(self.n_motors)
-        self.motor_command = np.zeros(self.n_motors)
         self._rng = np.random.default_rng(0)
         self._noisy = False
         self._noise = np.zeros((1, self.n_sensors + self.n_motors))
@@ -443,17 +450,13 @@ class World:
         row = control_step(
             self.joint_angles,
             self.foot_readings,
-            self._joint_map,
             self._slots,
             self._noise,
             self._noise_row,
             self._noisy,
-            self._sensors,
+            self._control,
             floats,
             ints,
-            motors,
-            self.motor_command,
-            self._targets,
         )
         if row < 0:
             raise ValueError(
