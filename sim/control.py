@@ -28,6 +28,7 @@ import numpy as np
 
 from nets.kernel import step_net
 from nets.layout import N_OUTPUTS
+from sim.buffers import rows
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -94,7 +95,7 @@ def control_views(
     command = motors + n_motors
     targets = command + n_motors
     return (
-        control[:sensors].reshape((2, n_motors)),
+        rows(control, 0, 2, n_motors),
         control[sensors:motors],
         control[motors:command],
         control[command:targets],

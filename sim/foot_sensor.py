@@ -17,6 +17,7 @@ import numba
 import numpy as np
 
 from sim._pybullet import pybullet as p
+from sim.buffers import rows
 from sim.morphology import Morphology
 from sim.plane_ray import plane_hit_fraction
 from sim.robot import TERRAIN_GROUP
@@ -189,9 +190,9 @@ def sensor_views(
     rays = matrices + 9 * n_feet
     return (
         sensor[:centres],
-        sensor[centres:matrices].reshape((n_feet, 3)),
-        sensor[matrices:rays].reshape((n_feet, 9)),
-        sensor[rays:].reshape(((sensor.shape[0] - rays) // 3, 3)),
+        rows(sensor, centres, n_feet, 3),
+        rows(sensor, matrices, n_feet, 9),
+        rows(sensor, rays, (sensor.shape[0] - rays) // 3, 3),
     )
 
 

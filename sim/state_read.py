@@ -20,6 +20,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from sim.buffers import rows
 from sim.foot_sensor import read_feet
 
 FIXED_BASE = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
@@ -44,10 +45,10 @@ def state_views(
     forces = frames + 7 * n_feet
     readings = forces + n_feet
     return (
-        state[:body].reshape((3, n_joints)),
+        rows(state, 0, 3, n_joints),
         state[body : body + 3],
         state[body + 3 : frames],
-        state[frames:forces].reshape((n_feet, 7)),
+        rows(state, frames, n_feet, 7),
         state[forces:readings],
         state[readings:],
     )
