@@ -1,6 +1,6 @@
 """Views into flat float64 buffers: several arrays in one, so a compiled call takes one
-argument for them (after the physics each array argument of a numba call costs about
-1 us: 35 array arguments per hexapod update cut to 22 saved about 17 us)."""
+argument for them. After the physics each argument of a numba call costs about 1 us: 33
+array and 2 float arguments per hexapod update cut to 22 arrays saved about 17 us."""
 
 from __future__ import annotations
 
