@@ -13,9 +13,11 @@ For each world:
     calls, timed like (b): first the calls a trial strictly needs (read the joints, send
     the targets, step), then every query the executor makes (also the base pose, the foot
     link frames and the contacts). No executor on pybullet can go below the second.
-Medians of ``--rounds``. ``--clock cpu`` times with this process's CPU time instead of the
-wall clock: on a shared machine the wall clock also counts the time other processes hold
-the core (pybullet DIRECT runs in this process, on this thread).
+Medians of ``--rounds``; the overhead and us/update are medians of each round's own
+figures, with their range over the rounds beside them. ``--clock cpu`` times with this
+process's CPU time instead of the wall clock: on a shared machine the wall clock also
+counts the time other processes hold the core (pybullet DIRECT runs in this process, on
+this thread).
 """
 
 from __future__ import annotations
@@ -144,16 +146,21 @@ def main() -> None:
         world = make_world(name)
         run_trial(net, world, "flat", 30, seed=0)  # warm caches
         raw = statistics.median(raw_physics(world, args.steps, clock) for _ in range(args.rounds))
-        timings = sorted(full_trial(world, net, args.steps, clock) for _ in range(args.rounds))
-        trial, physics = timings[len(timings) // 2]
+        timings = [full_trial(world, net, args.steps, clock) for _ in range(args.rounds)]
+        overheads = sorted(100 * (total - inside) / inside for total, inside in timings)
+        trial = statistics.median(total for total, _ in timings)
+        physics = statistics.median(inside for _, inside in timings)
         reset = statistics.median(reset_cost(world, clock=clock) for _ in range(args.rounds))
         physics_steps = args.steps * PHYSICS_PER_NET
-        per_update = 1e6 * (trial - physics) / args.steps
+        per_update = statistics.median(
+            1e6 * (total - inside) / args.steps for total, inside in timings
+        )
         print(
             f"{name:<10} {raw:7.3f} {trial:8.3f} {physics:19.3f} "
-            f"{100 * (trial - physics) / physics:8.1f}% {per_update:10.1f} "
+            f"{statistics.median(overheads):8.1f}% {per_update:10.1f} "
             f"{physics_steps / raw:12.0f} "
             f"{physics_steps / trial:9.0f} {1000 * reset:9.2f} {100 * reset / trial:11.2f}%"
+            f"   rounds {overheads[0]:.1f}-{overheads[-1]:.1f}%"
         )
         targets = trial_targets(world, net, args.steps)
         line = f"{name:<10}"
