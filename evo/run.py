@@ -382,8 +382,3 @@ def lineage_row(ind: Individual) -> dict:
         "synapses": ind.net.size[1],
         "fitness": ind.fitness,
     }
-
-
-def best_individual(state: RunState) -> Individual | None:
-    alive = [ind for ind in state.population if not ind.failed]
-    return max(alive, key=lambda ind: ind.fitness) if alive else None

@@ -532,7 +532,7 @@ class World:
             total = np.zeros(len(self.legs))
             for _ in range(n - 1):
                 p.stepSimulation(physicsClientId=c)
-                total += self._contact_forces()
+                total += self._per_foot(self._contacts_now())[1]
             p.stepSimulation(physicsClientId=c)
             self._read_state()
             self.foot_forces += total
@@ -542,16 +542,22 @@ class World:
             p.stepSimulation(physicsClientId=c)
         self._read_state()
 
-    def _contact_forces(self) -> np.ndarray:
-        """Sum of the contact normal forces on each foot now (N)."""
-        robot = self.robot
-        assert robot is not None
-        forces = np.zeros(len(self.legs))
-        feet = robot.feet
-        for contact in p.getContactPoints(bodyA=robot.body_id, physicsClientId=self.client):
-            if contact[2] != robot.body_id and contact[3] in feet:
-                forces[feet.index(contact[3])] += contact[9]
-        return forces
+    def _contacts_now(self) -> tuple:
+        """pybullet's contact points of the robot now."""
+        return p.getContactPoints(bodyA=self.robot.body_id, physicsClientId=self.client)
+
+    def _per_foot(self, found: tuple) -> tuple[list[bool], list[float]]:
+        """Per foot, from ``found`` (:meth:`_contacts_now`): whether it touches anything
+        but the robot, and the sum of those contacts' normal forces (N)."""
+        body, leg_of = self.robot.body_id, self._leg_of_foot
+        touching = [False] * len(leg_of)
+        forces = [0.0] * len(leg_of)
+        for contact in found:
+            leg = leg_of.get(contact[3])
+            if leg is not None and contact[2] != body:
+                touching[leg] = True
+                forces[leg] += contact[9]
+        return touching, forces
 
     def step_physics_only(self, n: int) -> None:
         """Advance without reading state (benchmarks: the raw physics cost)."""
@@ -566,20 +572,13 @@ class World:
         """Body pose, joint state, foot frames and readings, foot contacts and forces."""
         robot = self.robot
         assert robot is not None
-        c, body, leg_of = self.client, robot.body_id, self._leg_of_foot
+        c, body = self.client, robot.body_id
         # every query first, then their answers unpacked
-        found = p.getContactPoints(bodyA=body, physicsClientId=c)
+        found = self._contacts_now()
         joints = p.getJointStates(body, self._state_joints, physicsClientId=c)
         links = p.getLinkStates(body, robot.feet, physicsClientId=c)
         base = self._base_pose()
-        # the robot's contacts split per foot in Python lists
-        touching = [False] * len(leg_of)
-        forces = [0.0] * len(leg_of)
-        for contact in found:
-            leg = leg_of.get(contact[3])
-            if leg is not None and contact[2] != body:
-                touching[leg] = True
-                forces[leg] += contact[9]
+        touching, forces = self._per_foot(found)
         angles, velocities, _, torques = zip(*joints, strict=True)
         _, _, _, _, places, turns = zip(*links, strict=True)
         sensors = self.feet_sensors
