@@ -1,7 +1,8 @@
 """The ``ens3`` command: argument parsing and printing only; the work is library calls.
 
 Each package contributes its commands through a ``register(subparsers)`` function.
-User mistakes (:class:`~nets.errors.InputError`) print one line and exit with status 2.
+User mistakes (:class:`~nets.errors.InputError`, and files the system refuses to write)
+print one line and exit with status 2.
 """
 
 from __future__ import annotations
@@ -50,6 +51,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except BrokenPipeError:
         return 0
+    except OSError as err:
+        # Output paths the user named (run directories, plots, traces) that cannot be written.
+        where = f"{err.filename}: " if err.filename else ""
+        print(f"ens3: error: {where}{err.strerror or err}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

@@ -7,7 +7,7 @@ from typing import Any
 from nets.errors import InputError
 from nets.model import Net
 from nets.netfile import load_net
-from nets.seeds import parse_params, seed_net
+from nets.seeds import SEEDS, parse_params, seed_net
 
 SEED_PREFIX = "seed:"
 
@@ -20,4 +20,11 @@ def resolve_net(ref: str, params: list[str] | dict[str, Any] | None = None) -> N
         return seed_net(ref[len(SEED_PREFIX) :], **values)
     if values:
         raise InputError(f"--param applies to seed nets only, not to the file {ref!r}")
-    return load_net(ref)
+    try:
+        return load_net(ref)
+    except InputError as err:
+        if ref in SEEDS and err.message.endswith("not found"):
+            raise InputError(
+                f"{err.message}; did you mean the seed net {SEED_PREFIX}{ref}?", file=err.file
+            ) from None
+        raise

@@ -62,6 +62,23 @@ def test_user_errors_are_one_line_without_traceback(cli, tmp_path):
         assert len(result.stderr.strip().splitlines()) == 1
 
 
+def test_a_seed_name_given_as_a_file_suggests_the_seed(cli):
+    result = cli("net", "show", "stick-insect")
+    assert result.returncode == 2
+    assert "did you mean the seed net seed:stick-insect?" in result.stderr
+
+
+def test_an_output_path_that_cannot_be_written_is_one_line(cli, tmp_path):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("not a folder")
+    out = blocker / "net.yaml"
+    result = cli("net", "save", "seed:oscillator", "--out", str(out))
+    assert result.returncode == 2
+    assert str(out.parent) in result.stderr or str(out) in result.stderr
+    assert "Traceback" not in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+
+
 def test_net_save_writes_a_loadable_file(cli, tmp_path):
     out = tmp_path / "pair.yaml"
     assert (
