@@ -8,6 +8,7 @@ from pathlib import Path
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from nets.errors import InputError
 from nets.files import write_atomic
 
 POSITIVE = "#c0392b"
@@ -27,9 +28,16 @@ def save_figure(figure: Figure, path: str | Path) -> Path:
     """Write ``figure`` to ``path`` at its own size and dpi (format from the suffix),
     atomically, so a viewer refreshing a run's plot never reads half a file."""
     path = Path(path)
+    kind = path.suffix.lstrip(".").lower() or "png"
+    formats = figure.canvas.get_supported_filetypes()
+    if kind not in formats:
+        raise InputError(
+            f"cannot write a figure as .{kind}; expected one of {', '.join(sorted(formats))}",
+            file=path,
+        )
     path.parent.mkdir(parents=True, exist_ok=True)
     buffer = io.BytesIO()
-    figure.savefig(buffer, format=path.suffix.lstrip(".") or "png", dpi=figure.dpi)
+    figure.savefig(buffer, format=kind, dpi=figure.dpi)
     return write_atomic(path, buffer.getvalue())
 
 

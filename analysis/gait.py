@@ -167,17 +167,15 @@ def plot_footfall(
     contacts: np.ndarray, legs: Sequence[str], dt: float, path: str | Path, *, title: str = ""
 ) -> Path:
     """Footfall diagram: a black bar per leg wherever it is in stance, time on x."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from analysis._figure import new_figure, save_figure
 
     legs = tuple(legs)
     order = [leg for leg in FOOTFALL_ORDER if leg in legs] + [
         leg for leg in legs if leg not in FOOTFALL_ORDER
     ]
     contacts = np.asarray(contacts, dtype=bool)
-    fig, ax = plt.subplots(figsize=(8, 0.45 * len(order) + 1.2), dpi=100)
+    fig = new_figure(8, 0.45 * len(order) + 1.2)
+    ax = fig.add_subplot()
     for row, leg in enumerate(order):
         stance = contacts[:, legs.index(leg)]
         edges = np.flatnonzero(np.diff(np.r_[0, stance.astype(int), 0]))
@@ -191,8 +189,4 @@ def plot_footfall(
     ax.set_xlim(0, len(contacts) * dt)
     ax.set_xlabel("time [s]")
     ax.set_title(title or "footfall (black: stance)")
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)

@@ -206,12 +206,10 @@ def summary(runs: list[GaitRun]) -> list[dict]:
 
 def plot(rows: list[dict], path: Path) -> None:
     """COT and speed against the gait, one line per ground (like the paper's Fig. 14)."""
-    import matplotlib
+    from analysis._figure import new_figure, save_figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, 3, figsize=(12, 3.6), dpi=100)
+    fig = new_figure(12, 3.6)
+    axes = fig.subplots(1, 3)
     for ground, vaam in sorted({(r["ground"], r["vaam"]) for r in rows}):
         group = [r for r in rows if r["ground"] == ground and r["vaam"] == vaam]
         mi = [r["mi"] for r in group]
@@ -227,9 +225,7 @@ def plot(rows: list[dict], path: Path) -> None:
         ax.grid(alpha=0.3)
     axes[0].legend()
     fig.suptitle("AMOS MNN on hexapod:amos")
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

@@ -220,3 +220,12 @@ def test_net_draw_gif_from_a_recorded_trace(tmp_path):
     np.save(trace, np.zeros((4, 3)))
     with pytest.raises(InputError, match="steps x 4 neurons"):
         args.func(args)
+
+
+def test_net_draw_to_an_unknown_image_format_is_one_line_naming_it(cli, tmp_path):
+    out = tmp_path / "net.txt"
+    result = cli("net", "draw", "seed:oscillator", "--out", str(out))
+    assert result.returncode == 2
+    assert f"{out}: cannot write a figure as .txt" in result.stderr
+    assert "png" in result.stderr and "Traceback" not in result.stderr
+    assert not out.exists()
