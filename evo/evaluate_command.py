@@ -62,6 +62,7 @@ def evaluate_command(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from evo.netevaluator import evaluate_nets, format_table, resolve_scenarios
+    from evo.tasks import check_fitness_terms
     from nets import resolve_net
     from nets.errors import InputError
     from nets.resolve import SEED_PREFIX
@@ -75,6 +76,7 @@ def evaluate_command(args: argparse.Namespace) -> int:
         nets[name] = resolve_net(ref, args.param if ref.startswith(SEED_PREFIX) else None)
     world_options = parse_world_options(args.world_option)
     weights = parse_weights(args.fitness)
+    check_fitness_terms(args.world, weights or ())
     scenarios = resolve_scenarios(args.world, args.scenarios)
     total = len(nets) * len(scenarios) * max(args.repeats, 0)
     with tqdm(

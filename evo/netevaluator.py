@@ -18,7 +18,14 @@ from typing import Any
 import numpy as np
 
 from evo.evaluate import Evaluator, TrialJob
-from evo.tasks import check_world, interface_of, option_items, scenario_names, task_terms
+from evo.tasks import (
+    check_fitness_terms,
+    check_world,
+    interface_of,
+    option_items,
+    scenario_names,
+    task_terms,
+)
 from nets import Net
 from nets.errors import InputError
 from nets.yamlio import suggest
@@ -116,11 +123,8 @@ def evaluate_nets(
     if repeats < 1:
         raise InputError(f"--repeats must be >= 1, got {repeats}")
     names = resolve_scenarios(world, scenarios)
-    terms, default_weights = task_terms(world)
-    weights = dict(weights or default_weights)
-    unknown = [k for k in weights if k not in terms]
-    if unknown:
-        raise InputError(f"unknown fitness term {unknown[0]!r}{suggest(unknown[0], list(terms))}")
+    weights = dict(weights or task_terms(world)[1])
+    check_fitness_terms(world, weights)
     net_names = list(nets)
     jobs_list = [
         TrialJob(

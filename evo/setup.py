@@ -16,11 +16,11 @@ from evo.config import RunConfig, SeedRef
 from evo.configfile import load_config
 from evo.tasks import (
     KINEMATIC_WORLDS,
+    check_fitness_terms,
     check_world,
     interface_of,
     interface_world,
     scenario_names,
-    task_terms,
 )
 from nets import Net, resolve_net
 from nets.edit import set_protected
@@ -85,15 +85,7 @@ def check_semantics(config: RunConfig, *, file: str | Path) -> None:
                 file=file,
                 key=f"scenarios[{index}]",
             )
-    terms, _ = task_terms(config.world)
-    for term in config.fitness:
-        if term not in terms:
-            raise InputError(
-                f"unknown fitness term {term!r}{suggest(term, terms)}; "
-                f"the {config.world!r} world reports {', '.join(terms)}",
-                file=file,
-                key=f"fitness.{term}",
-            )
+    check_fitness_terms(config.world, config.fitness, file=file, key="fitness")
 
 
 def resolve_seeds(config: RunConfig, *, file: str | Path) -> list[Net]:

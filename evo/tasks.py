@@ -16,14 +16,17 @@ Workers build a task once (per process and thread) with :func:`task_for` and reu
 from __future__ import annotations
 
 import threading
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
 
 from nets import Net, compile_net
+from nets.errors import InputError
 from nets.interface import LEG_MOTORS, LEG_SENSORS, interface_for
+from nets.yamlio import suggest
 
 NO_PHYSICS = "none"
 NO_PHYSICS_HEXAPOD = "none:hexapod"
@@ -242,6 +245,21 @@ def task_terms(world: str) -> tuple[tuple[str, ...], Mapping[str, float]]:
     if world in KINEMATIC_WORLDS:
         return KinematicTask.terms, KinematicTask.default_weights
     return sim_terms(), {"forward_distance": 1.0}
+
+
+def check_fitness_terms(
+    world: str, used: Iterable[str], *, file: str | Path | None = None, key: str | None = None
+) -> None:
+    """Refuse a fitness term the world does not report (``key``: the config section)."""
+    terms, _ = task_terms(world)
+    for term in used:
+        if term not in terms:
+            raise InputError(
+                f"unknown fitness term {term!r}{suggest(term, terms)}; "
+                f"the {world!r} world reports {', '.join(terms)}",
+                file=file,
+                key=f"{key}.{term}" if key else None,
+            )
 
 
 def scenario_names(world: str) -> tuple[str, ...]:

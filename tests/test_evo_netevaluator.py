@@ -92,3 +92,12 @@ def test_cli_fitness_weights_and_world_options_change_the_scores(cli, tmp_path):
     assert carried_low < 0.5 * distance
     bad = cli("evaluate", "seed:empty", "--world", "rail:hind", "--fitness", "carried_distance")
     assert bad.returncode == 2 and "--fitness expects key=value" in bad.stderr
+    unknown = cli(
+        "evaluate", "seed:empty", "--world", "rail:hind", "--fitness", "forward_distanse=1"
+    )
+    assert unknown.returncode == 2
+    # refused before any trial: the one line is the error, no progress bar came first
+    assert unknown.stderr.strip().splitlines() == [
+        next(line for line in unknown.stderr.splitlines() if "unknown fitness term" in line)
+    ]
+    assert "did you mean 'forward_distance'?" in unknown.stderr
