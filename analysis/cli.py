@@ -401,9 +401,12 @@ def cmd_plot(args: argparse.Namespace) -> int:
 
 
 def cmd_draw(args: argparse.Namespace) -> int:
+    from analysis._figure import check_gif_path
     from analysis.drawing import animate_activity, draw_net
 
     net = resolve_net(args.net, args.param)
+    if args.gif:
+        check_gif_path(args.gif)
     draw_net(net, path=args.out, weights=args.weights)
     print(f"wrote {args.out}")
     if args.gif:

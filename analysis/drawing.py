@@ -17,14 +17,20 @@ from typing import Any
 
 import numpy as np
 from matplotlib import colormaps
-from matplotlib.animation import PillowWriter
 from matplotlib.axes import Axes
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, FancyArrowPatch
 from matplotlib.path import Path as BezierPath
 
-from analysis._figure import NEGATIVE, POSITIVE, new_figure, save_figure
+from analysis._figure import (
+    NEGATIVE,
+    POSITIVE,
+    figure_pixels,
+    new_figure,
+    save_figure,
+    save_gif,
+)
 from nets.errors import InputError
 from nets.model import Net
 
@@ -220,15 +226,12 @@ def animate_activity(
     ax = figure.add_subplot()
     nodes = _draw_graph(net, ax, weights=False)
     clock = ax.set_title("")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    writer = PillowWriter(fps=fps)
-    with writer.saving(figure, str(path), dpi):
-        for t in range(0, trace.shape[0], stride):
-            _colour_nodes(net, nodes, trace[t])
-            clock.set_text(f"{net.name or 'net'}: step {t + 1}")
-            writer.grab_frame()
-    return path
+    frames = []
+    for t in range(0, trace.shape[0], stride):
+        _colour_nodes(net, nodes, trace[t])
+        clock.set_text(f"{net.name or 'net'}: step {t + 1}")
+        frames.append(figure_pixels(figure))
+    return save_gif(frames, path, 1.0 / fps)
 
 
 # ---- traces ----------------------------------------------------------------------------

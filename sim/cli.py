@@ -54,6 +54,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
+    from analysis._figure import check_gif_path, figure_format
     from nets import resolve_net
     from scenarios import load_scenario
     from sim.executor import run_trial
@@ -72,6 +73,11 @@ def cmd_replay(args: argparse.Namespace) -> int:
             "use --gif to render frames headless instead",
             key="--gui",
         )
+    for figure in (args.gait, args.plot):
+        if figure:
+            figure_format(figure)
+    if args.gif:
+        check_gif_path(args.gif)
     net = resolve_net(args.net, args.param)
     scenario = load_scenario(args.scenario)
     world = make_world(args.world, gui=args.gui, **parse_world_options(args.world_option))

@@ -44,17 +44,6 @@ class GifRecorder:
 
     def save(self, path: str | Path, seconds_per_frame: float) -> Path:
         """Write the frames as a looping GIF playing at simulated speed."""
-        from PIL import Image
+        from analysis._figure import save_gif
 
-        if not self.frames:
-            raise ValueError("no frames recorded")
-        images = [Image.fromarray(frame) for frame in self.frames]
-        path = Path(path)
-        images[0].save(
-            path,
-            save_all=True,
-            append_images=images[1:],
-            loop=0,
-            duration=max(20, int(1000 * seconds_per_frame)),
-        )
-        return path
+        return save_gif(self.frames, path, seconds_per_frame)

@@ -229,3 +229,16 @@ def test_net_draw_to_an_unknown_image_format_is_one_line_naming_it(cli, tmp_path
     assert f"{out}: cannot write a figure as .txt" in result.stderr
     assert "png" in result.stderr and "Traceback" not in result.stderr
     assert not out.exists()
+
+
+def test_an_animation_must_be_named_gif_and_is_refused_before_any_work(cli, tmp_path):
+    out = tmp_path / "net.png"
+    result = cli("net", "draw", "seed:oscillator", "--out", str(out), "--gif", "net.mp4")
+    assert result.returncode == 2 and "net.mp4: an animation is written as GIF" in result.stderr
+    assert not out.exists()
+    replay = cli(
+        "replay", "seed:stick-insect", "--world", "rail:hind", "--gif", str(tmp_path / "a.png")
+    )
+    assert replay.returncode == 2 and "expected a .gif file name" in replay.stderr
+    typo = cli("replay", "seed:stick-insect", "--world", "rail:hind", "--gait", "gait.pgn")
+    assert typo.returncode == 2 and "gait.pgn: cannot write a figure as .pgn" in typo.stderr
