@@ -39,15 +39,24 @@ import numpy as np  # noqa: E402
 
 from benchmarks.peers.common import TASKS, Evaluation, RunResult  # noqa: E402
 
-METHODS = ("ens3", "ens3-cost", "neat", "cma")
+METHODS = ("ens3", "ens3-cost", "ens3-prune", "neat", "cma")
 """Every method the benchmark knows, in table order."""
 DEFAULT_METHODS = ("ens3", "neat", "cma")
-ENS3_VARIANTS = ("ens3", "ens3-cost")
+ENS3_VARIANTS = ("ens3", "ens3-cost", "ens3-prune")
 PEERS = ("neat", "cma")
-COLORS = {"ens3": "tab:red", "ens3-cost": "tab:orange", "neat": "tab:blue", "cma": "tab:green"}
+COLORS = {
+    "ens3": "tab:red",
+    "ens3-cost": "tab:orange",
+    "ens3-prune": "tab:purple",
+    "neat": "tab:blue",
+    "cma": "tab:green",
+}
 ENS3_COST = {"cost_neuron": 0.02, "cost_synapse": 0.01, "connectivity": 0.25, "max_hidden": 2}
 """ens3-cost: ENS3 with EvoSun-style size costs in its selection (not in the recorded
 fitness) and sparser, fewer inserted neurons (the best of the tuning runs, see compare.md)."""
+ENS3_PRUNE = {"prune_share": 0.1, "prune_tolerance": 0.02}
+"""ens3-prune: ENS3 (the ens3 settings) that spends the last share of its budget on greedily
+pruning its best net (``evo.prune``); it reports the pruned net and its own fitness."""
 PEER_PACKAGES = {"neat": "neat-python", "cma": "cma"}
 """Import name -> distribution name of the optional peers."""
 NOTES_MARKER = "<!-- notes: text below this line is kept when the table is regenerated -->"
@@ -95,7 +104,8 @@ def make_method(name: str, args: argparse.Namespace, population: int | None) -> 
     if name in ENS3_VARIANTS:
         from benchmarks.peers.ens3_adapter import Ens3Method, Ens3Settings
 
-        options: dict[str, Any] = dict(ENS3_COST) if name == "ens3-cost" else {}
+        options: dict[str, Any] = {"ens3-cost": ENS3_COST, "ens3-prune": ENS3_PRUNE}.get(name, {})
+        options = dict(options)
         if population is not None:
             options["population_size"] = population
         return Ens3Method(Ens3Settings(**options), name=name)

@@ -18,6 +18,7 @@ COMMAND_MODULES = (
     "sim.cli",
     "evo.commands",
     "evo.evaluate_command",
+    "evo.prune_command",
     "analysis.cli",
 )
 """Modules that register subcommands; a module not yet written is skipped."""

@@ -151,6 +151,25 @@ class Cost:
 
 
 @dataclass(frozen=True, kw_only=True)
+class Prune:
+    """Greedy pruning of the best net once the generation limit is reached (evo.prune).
+
+    Each candidate is the current net without one part (a hidden neuron with its
+    synapses, or a synapse), scored on the trials of the best net's last evaluation; a
+    removal is kept when the fitness stays within ``tolerance`` of the best net's own.
+    The pruned net is written to best-pruned.yaml (best.yaml is left as it was)."""
+
+    evaluations: int = option(0, min=0, schedulable=False)
+    """Nets to evaluate when pruning, each on scenarios x trials trials (0: no pruning)."""
+    tolerance: float = option(0.02, min=0, max=1, schedulable=False)
+    """A removal is kept if the fitness drops by at most this share of the best net's
+    (always measured against the unpruned best net, so the drops do not add up)."""
+    bulk: bool = option(True)
+    """First try removing the weakest half (then quarter, ...) of the synapses at once,
+    stopping at the first that is kept: saves evaluations on a large net."""
+
+
+@dataclass(frozen=True, kw_only=True)
 class SeedRef:
     """One seed net: ``seed:NAME`` (with optional params) or a net file path."""
 
@@ -240,6 +259,8 @@ class RunConfig:
     """Classes of synapses evolution may not create."""
     coevolution: Coevolution = option(factory=Coevolution)
     """Co-evolution of fore, middle, hind and coupling populations (hexapod)."""
+    prune: Prune = option(factory=Prune)
+    """Pruning of the best net after the last generation (single-population runs only)."""
 
     def at(self, generation: int) -> RunConfig:
         """This config with every schedule replaced by its value at ``generation``."""

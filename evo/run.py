@@ -28,10 +28,12 @@ from evo.config import RunConfig
 from evo.control import apply_control, changes, control_text
 from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, trial_seed
 from evo.population import Individual, initial_population, reproduce, selection_rng
+from evo.prune import PruneResult, config_scorer, prune_net
 from evo.selection import select
 from evo.setup import Prepared, check_semantics
 from evo.store import RunState, RunStore
 from evo.tasks import option_items, task_terms
+from nets import Net
 from nets.errors import InputError
 
 PLOT_INTERVAL = 20.0
@@ -118,6 +120,7 @@ class Evolution:
                 if limit is not None and generation >= limit:
                     state.finished = True
                     self.event(f"finished after generation {state.generation}")
+                    self.prune_best()
                     self.write_logs()
                     self.store.save_checkpoint(state)
                     break
@@ -161,6 +164,68 @@ class Evolution:
         self.record(generation, config, evaluations, time.perf_counter() - started)
         self.store.save_checkpoint(state)
         self.seconds_total += time.perf_counter() - started
+
+    # ---- pruning ----------------------------------------------------------------------
+    def prune_best(self) -> PruneResult | None:
+        """Prune the last generation's best net (``prune`` config section) into
+        best-pruned.yaml; None if pruning is off or there is no best."""
+        config = self.state.config
+        if config.prune.evaluations <= 0:
+            return None
+        result = self.prune(config.prune.evaluations, config)
+        if result is None:
+            return None
+        best, pruned = result
+        net = replace(
+            pruned.net,
+            name=f"{best.net.name or 'best'}-pruned",
+            meta={
+                **best.net.meta,
+                "generation": self.state.generation,
+                "individual": best.id,
+                "fitness": pruned.fitness,
+                "unpruned_fitness": pruned.reference,
+                "unpruned_size": list(pruned.original_size),
+                "prune_evaluations": pruned.evaluations,
+            },
+        )
+        from nets import dumps_net
+        from nets.files import write_atomic
+
+        write_atomic(self.store / "best-pruned.yaml", dumps_net(net))
+        self.event(f"best-pruned.yaml: individual {best.id} {pruned.summary()}")
+        return pruned
+
+    def prune(
+        self,
+        evaluations: int,
+        config: RunConfig,
+        best: Individual | None = None,
+        on_score: Callable[[Net, float], None] | None = None,
+    ) -> tuple[Individual, PruneResult] | None:
+        """Prune ``best`` (default: the population's best by fitness) on the trials of its
+        last evaluation: those of its birth generation with ``reevaluate: never``, else the
+        last generation's. Its raw fitness is the reference, except with 'average' (a mean
+        over several trials), where the reference is evaluated (one of ``evaluations``)."""
+        state = self.state
+        if best is None:
+            alive = [ind for ind in state.population if not ind.failed]
+            if not alive:
+                return None
+            best = max(alive, key=lambda ind: ind.fitness)
+        mode = config.population.reevaluate
+        generation = best.born if mode == "never" else state.generation
+        reference = None if mode == "average" else best.raw_fitness
+        score = config_scorer(self.evaluator, config, generation, best.id, on_score)
+        pruned = prune_net(
+            best.net,
+            score,
+            evaluations=evaluations,
+            tolerance=config.prune.tolerance,
+            bulk=config.prune.bulk,
+            reference=reference,
+        )
+        return best, pruned
 
     # ---- evaluation -------------------------------------------------------------------
     def evaluate(

@@ -77,6 +77,13 @@ def check_semantics(config: RunConfig, *, file: str | Path) -> None:
             file=file,
             key="population.reevaluate",
         )
+    if config.coevolution.enabled and config.prune.evaluations > 0:
+        raise InputError(
+            "pruning works on one net; a co-evolution's best is a team - "
+            "set prune.evaluations to 0",
+            file=file,
+            key="prune.evaluations",
+        )
     known = scenario_names(config.world)
     for index, name in enumerate(config.scenarios):
         if name not in known:

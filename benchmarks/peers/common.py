@@ -126,6 +126,13 @@ class Recorder:
             self.best_fitness = fitness
             self.best_net = net
 
+    def settle(self, net: Net, fitness: float) -> None:
+        """Report ``net`` (already recorded, with this fitness) as the run's result, even
+        if an earlier net scored higher: a method that prunes its best net reports the
+        pruned net and the pruned net's own fitness, never the unpruned net's."""
+        self.best_fitness = fitness
+        self.best_net = net
+
 
 @dataclass(frozen=True, kw_only=True)
 class RunResult:
@@ -147,7 +154,10 @@ class RunResult:
     """The method's settings, as run (for the table's notes)."""
 
     def best_so_far(self, grid: Sequence[int]) -> list[float]:
-        """Best fitness reached with at most each number of trials in ``grid`` (NaN before)."""
+        """Best fitness reached with at most each number of trials in ``grid`` (NaN before).
+
+        From the run's last trial on it is the reported ``best_fitness`` (the same for a
+        method that reports the best net it saw; a pruned net's own fitness otherwise)."""
         out = []
         best = math.nan
         records = iter(self.evaluations)
@@ -157,6 +167,8 @@ class RunResult:
                 if math.isfinite(current.fitness) and not current.fitness <= best:
                     best = current.fitness
                 current = next(records, None)
+            if point >= self.trials_used and math.isfinite(self.best_fitness):
+                best = self.best_fitness
             out.append(best)
         return out
 

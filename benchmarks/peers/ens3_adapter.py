@@ -41,6 +41,7 @@ from evo.config import (
 )
 from evo.evaluate import TrialReport
 from evo.population import Individual
+from evo.prune import PruneResult, config_scorer, prune_net
 from evo.run import Evolution, needs_trials, start_run
 from evo.setup import Prepared, check_semantics
 from evo.tasks import interface_of, interface_world
@@ -97,6 +98,17 @@ class Ens3Settings:
     EvoSun), re-evaluated and averaged ('average'), or never ('never': each net costs
     its trials once, so the budget buys about twice as many new nets; best on the tuning
     seeds). Every trial counts against the budget either way."""
+    prune_share: float = 0.0
+    """Share of the budget kept back for pruning the best net at the end (0: none):
+    evolution stops when only this share is left, then :func:`evo.prune.prune_net`
+    removes hidden neurons and synapses of the best net seen, scoring each candidate on
+    the trials of that net's own evaluation (every candidate's trials are charged to the
+    budget and recorded). The run reports the pruned net with its own fitness on those
+    trials, even where the unpruned net scored higher."""
+    prune_tolerance: float = 0.02
+    """A removal is kept if the fitness drops by at most this share of the best net's."""
+    prune_bulk: bool = True
+    """Try the weakest half, quarter, ... of the synapses at once before single ones."""
     seed_net: str = "empty"
     """'empty' (the thesis' start: no synapses) or 'direct': as NEAT's full_direct
     start, generation 0 is ``population_size`` seed nets, each with every input wired to
@@ -204,6 +216,9 @@ class BudgetedEvolution(Evolution):
         self.costs_on = not delayed_costs(settings)
         self.plateau_best = -math.inf
         self.plateau_since = 0
+        self.recorded: dict[tuple[int, int], float] = {}
+        self.best: tuple[Individual, int] | None = None
+        """The recorder's best net as (individual, generation of its evaluation)."""
 
     def evaluate(
         self, population: list[Individual], config: RunConfig, generation: int
@@ -220,10 +235,40 @@ class BudgetedEvolution(Evolution):
             if individual.id in self.latest:
                 # the benchmark's fitness: this evaluation's, without size costs
                 self.scorer.budget.used += self.task.trials_per_net
-                self.scorer.recorder.add(
-                    self.scorer.budget.used, individual.net, self.latest[individual.id]
-                )
+                raw = self.latest[individual.id]
+                self.recorded[(generation, individual.id)] = raw
+                if math.isfinite(raw) and raw > self.scorer.recorder.best_fitness:
+                    self.best = (individual, generation)
+                self.scorer.recorder.add(self.scorer.budget.used, individual.net, raw)
         return evaluated, trials
+
+    def prune_recorded_best(self) -> PruneResult | None:
+        """Prune the best net recorded with what is left of the budget (see prune_share)."""
+        if self.best is None:
+            return None
+        individual, generation = self.best
+        budget, task, recorder = self.scorer.budget, self.task, self.scorer.recorder
+
+        def charge(net: Net, fitness: float) -> None:
+            budget.used += task.trials_per_net
+            recorder.add(budget.used, net, fitness)
+
+        config = self.state.config
+        score = config_scorer(self.evaluator, config, generation, individual.id, charge)
+        result = prune_net(
+            individual.net,
+            score,
+            evaluations=budget.nets_that_fit(budget.remaining, task),
+            tolerance=self.settings.prune_tolerance,
+            bulk=self.settings.prune_bulk,
+            reference=self.latest_raw(individual, generation),
+        )
+        recorder.settle(result.net, result.fitness)
+        return result
+
+    def latest_raw(self, individual: Individual, generation: int) -> float:
+        """The recorded raw fitness of ``individual``'s evaluation in ``generation``."""
+        return self.recorded[(generation, individual.id)]
 
     def _fitness(
         self,
@@ -295,7 +340,12 @@ class Ens3Method:
                 task=task,
                 settings=self.options,
             )
+            reserve = int(round(self.options.prune_share * scorer.budget.limit))
+            scorer.budget.limit -= reserve  # evolution stops where pruning's share begins
             generation = 0
             while scorer.budget.nets_that_fit(1, task) > 0:
                 evolution.step(generation)
                 generation += 1
+            scorer.budget.limit += reserve
+            if self.options.prune_share > 0:
+                evolution.prune_recorded_best()

@@ -1,0 +1,144 @@
+"""``ens3 prune``: greedy pruning of a net file (parsing and printing only; see evo.prune)."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from dataclasses import replace
+from pathlib import Path
+
+from evo.evaluate import BACKENDS
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "prune",
+        help="remove the hidden neurons and synapses a net does not need, keeping its fitness",
+        description="Greedily remove hidden neurons, then synapses (weakest first) of NET; "
+        "a removal is kept when the fitness on the same trials stays within the tolerance "
+        "of the unpruned net's. Writes the pruned net.",
+    )
+    parser.add_argument("net", metavar="NET", help="net file or seed:NAME")
+    parser.add_argument(
+        "--world", required=True, help="rail:fore|middle|hind, hexapod, none or none:hexapod"
+    )
+    parser.add_argument(
+        "--world-option",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="world setting, e.g. rail_clearance=-0.04 (repeatable)",
+    )
+    parser.add_argument(
+        "--scenarios", nargs="+", default=["flat"], metavar="NAME", help="(default flat)"
+    )
+    parser.add_argument(
+        "--fitness",
+        action="append",
+        default=[],
+        metavar="TERM=WEIGHT",
+        help="fitness term and weight (repeatable; default: the world's)",
+    )
+    parser.add_argument("--trials", type=int, default=1, help="trials per scenario (1)")
+    parser.add_argument("--steps", type=int, default=200, help="counted net steps per trial")
+    parser.add_argument("--warmup", type=int, default=20, help="net steps before counting")
+    parser.add_argument("--noise", type=float, default=0.02, help="sensor/motor noise (0.02)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the pruning trials")
+    parser.add_argument(
+        "--evaluations", type=int, default=100, help="nets to evaluate at most (100)"
+    )
+    parser.add_argument(
+        "--tolerance",
+        type=float,
+        default=0.02,
+        help="keep a removal if the fitness drops by at most this share (0.02)",
+    )
+    parser.add_argument(
+        "--no-bulk", action="store_true", help="only single removals (no weakest-half tries)"
+    )
+    parser.add_argument("--jobs", type=int, default=1, help="parallel workers")
+    parser.add_argument("--backend", choices=BACKENDS, default="loky")
+    parser.add_argument("--out", metavar="FILE", help="pruned net (default NET-pruned.yaml)")
+    parser.add_argument("--verbose", action="store_true", help="print every tried removal")
+    parser.set_defaults(func=prune_command)
+
+
+def prune_command(args: argparse.Namespace) -> int:
+    from evo.evaluate import Evaluator
+    from evo.evaluate_command import parse_weights
+    from evo.netevaluator import resolve_scenarios
+    from evo.prune import prune_net, trial_scorer
+    from evo.tasks import check_world, option_items, task_terms
+    from nets import resolve_net, save_net
+    from nets.errors import InputError
+    from sim.world_options import parse_world_options
+
+    for flag, value, low in (
+        ("--jobs", args.jobs, 1),
+        ("--trials", args.trials, 1),
+        ("--steps", args.steps, 1),
+        ("--warmup", args.warmup, 0),
+        ("--evaluations", args.evaluations, 1),
+    ):
+        if value < low:
+            raise InputError(f"expected an integer >= {low}, got {value}", key=flag)
+    if not 0 <= args.tolerance <= 1:
+        raise InputError(
+            f"expected a number between 0 and 1, got {args.tolerance}", key="--tolerance"
+        )
+    if args.noise < 0:
+        raise InputError(f"expected a number >= 0, got {args.noise}", key="--noise")
+    check_world(args.world)
+    net = resolve_net(args.net)
+    scenarios = resolve_scenarios(args.world, args.scenarios)
+    terms, defaults = task_terms(args.world)
+    weights = parse_weights(args.fitness) or dict(defaults)
+    for term in weights:
+        if term not in terms:
+            raise InputError(f"unknown fitness term {term!r}; known: {', '.join(terms)}")
+    world_options = parse_world_options(args.world_option)
+    with Evaluator(args.jobs, args.backend) as evaluator:
+        score = trial_scorer(
+            evaluator,
+            world=args.world,
+            scenarios=scenarios,
+            steps=args.steps,
+            warmup=args.warmup,
+            trials=args.trials,
+            noise=args.noise,
+            weights=weights,
+            seed=args.seed,
+            generation=0,
+            individual=0,
+            world_options=option_items(world_options),
+        )
+        result = prune_net(
+            net,
+            score,
+            evaluations=args.evaluations,
+            tolerance=args.tolerance,
+            bulk=not args.no_bulk,
+        )
+    if not math.isfinite(result.reference):
+        raise InputError(
+            f"the net fails its trials on world {args.world}; nothing pruned", file=args.net
+        )
+    if args.verbose:
+        for step in result.steps:
+            print(f"  {'kept   ' if step.kept else 'undone '} {step.removed}: {step.fitness:.4g}")
+    out = (
+        Path(args.out) if args.out else Path(f"{Path(args.net).stem.replace(':', '-')}-pruned.yaml")
+    )
+    pruned = replace(
+        result.net,
+        meta={
+            **result.net.meta,
+            "fitness": result.fitness,
+            "unpruned_fitness": result.reference,
+            "unpruned_size": list(result.original_size),
+        },
+    )
+    save_net(pruned, out)
+    print(f"{args.net}: {result.summary()}")
+    print(f"wrote {out}")
+    return 0
