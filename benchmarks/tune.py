@@ -103,6 +103,10 @@ def main(argv: list[str] | None = None) -> int:
                 "synapses": result.synapses,
                 "seconds": round(time.perf_counter() - started, 1),
             }
+            top = max(result.evaluations, key=lambda e: e.fitness, default=None)
+            if top is not None and top.fitness != result.best_fitness:
+                # the run reports another net than its top scorer (ens3's pruning)
+                row["top"] = [round(top.fitness, 4), top.hidden, top.synapses]
             rows.append(row)
             print(json.dumps(row), flush=True)
             if args.log:

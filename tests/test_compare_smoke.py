@@ -231,3 +231,27 @@ def test_ens3_prune_reports_the_pruned_net_with_its_own_fitness() -> None:
     best = max(evolved, key=lambda e: e.fitness)
     assert result.hidden + result.synapses < best.hidden + best.synapses
     assert result.best_so_far([budget])[0] == result.best_fitness
+
+
+def test_restart_replaces_a_stalled_population_and_keeps_the_best_seen() -> None:
+    """restart_after: the run is the plain one until the first restart, which evaluates
+    the seed net (the empty net) afresh; the result is the best net seen over all."""
+    runs = {}
+    for after in (0, 1):
+        with Evaluator(1) as evaluator:
+            runs[after] = run_method(
+                Ens3Method(Ens3Settings(restart_after=after)),
+                TASK,
+                budget=200,
+                seed=3,
+                evaluator=evaluator,
+            )
+    plain, restarted = runs[0].evaluations, runs[1].evaluations
+    first = Ens3Settings().population_size
+    assert plain[:first] == restarted[:first]
+    assert plain != restarted
+    fresh = [k for k, e in enumerate(restarted) if k >= first and e.synapses == 0]
+    assert fresh, "a restart evaluates the empty seed net again"
+    assert plain[: fresh[0]] == restarted[: fresh[0]]
+    assert runs[1].best_fitness == max(e.fitness for e in restarted)
+    assert runs[1].trials_used == 200

@@ -40,11 +40,12 @@ from evo.config import (
     WeightChange,
 )
 from evo.evaluate import TrialReport
-from evo.population import Individual
+from evo.population import Individual, variation_rng
 from evo.prune import PruneResult, config_scorer, prune_net
 from evo.run import Evolution, needs_trials, start_run
 from evo.setup import Prepared, check_semantics
 from evo.tasks import interface_of, interface_world
+from evo.variation import vary
 from nets import Net, Synapse
 from nets.seeds.basic import empty
 
@@ -109,6 +110,12 @@ class Ens3Settings:
     """A removal is kept if the fitness drops by at most this share of the best net's."""
     prune_bulk: bool = True
     """Try the weakest half, quarter, ... of the synapses at once before single ones."""
+    restart_after: int = 0
+    """If > 0: once the best raw fitness of the population (since its start or last
+    restart) has not improved for this many generations, the population is replaced by
+    a fresh start population (the seed net and varied copies of it, as generation 0),
+    as CMA-ES restarts itself. The best net seen stays the run's result (the recorder
+    keeps it); the fresh nets cost their trials as any."""
     seed_net: str = "empty"
     """'empty' (the thesis' start: no synapses) or 'direct': as NEAT's full_direct
     start, generation 0 is ``population_size`` seed nets, each with every input wired to
@@ -216,6 +223,11 @@ class BudgetedEvolution(Evolution):
         self.costs_on = not delayed_costs(settings)
         self.plateau_best = -math.inf
         self.plateau_since = 0
+        self.restart_best = -math.inf
+        self.restart_since = 0
+        self.restarts = 0
+        self.since_restart = -math.inf
+        """Best raw fitness evaluated since the last restart (or the start)."""
         self.recorded: dict[tuple[int, int], float] = {}
         self.best: tuple[Individual, int] | None = None
         """The recorder's best net as (individual, generation of its evaluation)."""
@@ -237,6 +249,8 @@ class BudgetedEvolution(Evolution):
                 self.scorer.budget.used += self.task.trials_per_net
                 raw = self.latest[individual.id]
                 self.recorded[(generation, individual.id)] = raw
+                if math.isfinite(raw):
+                    self.since_restart = max(self.since_restart, raw)
                 if math.isfinite(raw) and raw > self.scorer.recorder.best_fitness:
                     self.best = (individual, generation)
                 self.scorer.recorder.add(self.scorer.budget.used, individual.net, raw)
@@ -297,7 +311,42 @@ class BudgetedEvolution(Evolution):
                 self.costs_on = True
                 self.state.config = replace(self.state.config, cost=full_costs(settings))
                 self.event(f"generation {generation}: size costs on")
+        if settings.restart_after > 0 and generation > 0:
+            best = self.since_restart
+            if best > self.restart_best:
+                self.restart_best, self.restart_since = best, generation
+            elif generation - self.restart_since >= settings.restart_after:
+                self.restart_since, self.restart_best = generation, -math.inf
+                self.since_restart = -math.inf
+                self.restarts += 1
+                self.event(f"generation {generation}: restart {self.restarts}")
+                self.fresh_start(generation)
+                return
         super().step(generation)
+
+    def fresh_start(self, generation: int) -> None:
+        """Generation ``generation`` as a new start population (see ``restart_after``):
+        the seed nets, then varied copies of them up to N, with new ids and this
+        generation's variation streams."""
+        state = self.state
+        config = state.config.at(generation)
+        members = [
+            Individual(id=state.next_id + k, net=net, parent=None, born=generation)
+            for k, net in enumerate(state.seeds)
+        ]
+        next_id = state.next_id + len(members)
+        while len(members) < config.population.size:
+            source = state.seeds[(next_id - state.next_id) % len(state.seeds)]
+            rng = variation_rng(config.seed, generation, next_id)
+            net = vary(source, config.variation, config.restrictions, config.mode, rng)
+            members.append(Individual(id=next_id, net=net, parent=None, born=generation))
+            next_id += 1
+        state.next_id = next_id
+        population, evaluations = self.evaluate(members, config, generation)
+        state.population = population
+        state.generation = generation
+        self.record(generation, config, evaluations, 0.0)
+        self.store.save_checkpoint(state)
 
     def plot(self) -> None:
         """No fitness.png: the benchmark times the method, not the run directory's figure."""
