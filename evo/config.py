@@ -156,14 +156,15 @@ class Prune:
 
     Each candidate is the current net without one part (a hidden neuron with its
     synapses, or a synapse), scored on the trials of the best net's last evaluation; a
-    removal is kept when the fitness stays within ``tolerance`` of the best net's own.
+    removal is kept when the fitness stays within ``tolerance`` of the best net's own (or
+    of a kept candidate's, if one scored higher).
     The pruned net is written to best-pruned.yaml (best.yaml is left as it was)."""
 
     evaluations: int = option(0, min=0, schedulable=False)
     """Nets to evaluate when pruning, each on scenarios x trials trials (0: no pruning)."""
     tolerance: float = option(0.02, min=0, max=1, schedulable=False)
-    """A removal is kept if the fitness drops by at most this share of the best net's
-    (always measured against the unpruned best net, so the drops do not add up)."""
+    """A removal is kept if the fitness drops by at most this share of the highest on the
+    pruning trials so far (the unpruned net's, or a kept candidate's): drops do not add up."""
     bulk: bool = option(True)
     """First try removing the weakest half (then quarter, ...) of the synapses at once,
     stopping at the first that is kept: saves evaluations on a large net."""

@@ -12,8 +12,10 @@ a number of evaluations and a tolerance. It tries, in this order:
 4. the remaining hidden neurons once more, those whose synapses changed since 1.
 
 A removal is kept when the candidate's fitness is finite and at least
-``reference - tolerance * |reference|``, where ``reference`` is the unpruned net's
-fitness on the same trials: the drops cannot add up beyond the tolerance. The result
+``top - tolerance * |top|``, where ``top`` is the highest fitness on the same trials so
+far: the unpruned net's (the reference), or a kept candidate's if one scored higher. The
+drops cannot add up beyond the tolerance, and a removal that scored higher is not given
+back by later ones. The result
 is the last kept net, with its fitness on those trials (the value a caller reports with
 it). Every call of ``score`` counts as one evaluation, the reference's included when it
 has to be computed; the budget is never exceeded.
@@ -77,6 +79,17 @@ class PruneResult:
         )
 
 
+def max_evaluations(net: Net, bulk: bool = True) -> int:
+    """The most evaluations :func:`prune_net` can use on ``net`` with a known reference
+    (one more without): every hidden neuron twice, every synapse once, the bulk tries."""
+    hidden = sum(not n.protected for n in net.hidden)
+    synapses = sum(not s.protected for s in net.synapses)
+    tries, count = 0, synapses // 2
+    while bulk and count >= 2:
+        tries, count = tries + 1, count // 2
+    return 2 * hidden + synapses + tries
+
+
 def prune_net(
     net: Net,
     score: Score,
@@ -94,7 +107,7 @@ def prune_net(
         raise ValueError(f"evaluations must be >= 0, got {evaluations}")
     if not 0 <= tolerance <= 1:
         raise ValueError(f"tolerance must be between 0 and 1, got {tolerance}")
-    pruner = _Pruner(net, score, evaluations)
+    pruner = _Pruner(net, score, evaluations, tolerance)
     if reference is None:
         if evaluations == 0:
             return pruner.result(math.nan)
@@ -102,7 +115,7 @@ def prune_net(
     pruner.fitness = reference
     if not math.isfinite(reference):
         return pruner.result(reference)
-    pruner.threshold = reference - tolerance * abs(reference)
+    pruner.raise_threshold(reference)
     pruner.neurons()
     if bulk:
         pruner.bulk()
@@ -112,8 +125,10 @@ def prune_net(
 
 
 class _Pruner:
-    def __init__(self, net: Net, score: Score, evaluations: int) -> None:
+    def __init__(self, net: Net, score: Score, evaluations: int, tolerance: float) -> None:
         self.net = net
+        self.tolerance = tolerance
+        self.top = -math.inf
         self.original_size = net.size
         self._score = score
         self.left = evaluations
@@ -136,7 +151,13 @@ class _Pruner:
         self.steps.append(PruneStep(what, value, kept))
         if kept:
             self.net, self.fitness = candidate, value
+            self.raise_threshold(value)
         return kept
+
+    def raise_threshold(self, value: float) -> None:
+        """Tolerance below the highest fitness seen on the pruning trials."""
+        self.top = max(self.top, value)
+        self.threshold = self.top - self.tolerance * abs(self.top)
 
     def neurons(self) -> None:
         for neuron_id in self._neuron_order():

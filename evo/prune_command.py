@@ -16,7 +16,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="remove the hidden neurons and synapses a net does not need, keeping its fitness",
         description="Greedily remove hidden neurons, then synapses (weakest first) of NET; "
         "a removal is kept when the fitness on the same trials stays within the tolerance "
-        "of the unpruned net's. Writes the pruned net.",
+        "of the highest so far (the unpruned net's at first). Writes the pruned net.",
     )
     parser.add_argument("net", metavar="NET", help="net file or seed:NAME")
     parser.add_argument(

@@ -193,9 +193,10 @@ def test_costs_act_on_selection_only_and_late_costs_let_nets_grow_first() -> Non
 
 
 def test_ens3_prune_reports_the_pruned_net_with_its_own_fitness() -> None:
-    """compare.py's ens3-prune: evolution stops where the pruning share begins, every
-    pruning candidate is charged and recorded, and the run reports the pruned net with
-    the fitness it scored (within the tolerance of the unpruned best's)."""
+    """compare.py's ens3-prune: evolution stops where the pruning reserve begins (at most
+    prune_share of the budget), every pruning candidate is charged and recorded, and the
+    run reports the pruned net with the fitness it scored (within the tolerance of the
+    unpruned best's)."""
     method = compare.make_method("ens3-prune", None, None)  # type: ignore[arg-type]
     assert method.options.prune_share == compare.ENS3_PRUNE["prune_share"] > 0
     settings = replace(method.options, prune_share=0.4)
@@ -211,7 +212,7 @@ def test_ens3_prune_reports_the_pruned_net_with_its_own_fitness() -> None:
         plain = run_method(
             Ens3Method(replace(settings, prune_share=0.0), name="ens3-prune"),
             TASK,
-            budget=budget - 48,
+            budget=budget,
             seed=3,
             evaluator=evaluator,
         )
@@ -220,15 +221,17 @@ def test_ens3_prune_reports_the_pruned_net_with_its_own_fitness() -> None:
     assert [e.trials_used for e in result.evaluations] == list(
         range(per_net, result.trials_used + 1, per_net)
     )
-    evolved = [e for e in result.evaluations if e.trials_used <= budget - 48]
-    assert evolved == list(plain.evaluations)  # the same evolution up to the share
-    unpruned = max(e.fitness for e in evolved)
+    evolved = (budget - 48) // per_net  # the reserve is at most 0.4 x 121 = 48 trials
+    assert result.evaluations[:evolved] == plain.evaluations[:evolved]
+    pairs = zip(result.evaluations, plain.evaluations, strict=False)
+    split = next(k for k, (a, b) in enumerate(pairs) if a != b)  # where pruning starts
+    unpruned = max(e.fitness for e in result.evaluations[:split])
     assert result.best_fitness >= unpruned - settings.prune_tolerance * abs(unpruned)
     assert any(
         (e.fitness, e.hidden, e.synapses) == (result.best_fitness, result.hidden, result.synapses)
         for e in result.evaluations
     )
-    best = max(evolved, key=lambda e: e.fitness)
+    best = max(result.evaluations[:split], key=lambda e: e.fitness)
     assert result.hidden + result.synapses < best.hidden + best.synapses
     assert result.best_so_far([budget])[0] == result.best_fitness
 

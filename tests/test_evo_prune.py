@@ -10,7 +10,7 @@ import pytest
 from evo.api import evolve
 from evo.configfile import parse_config_text
 from evo.evaluate import Evaluator
-from evo.prune import prune_net, trial_scorer
+from evo.prune import max_evaluations, prune_net, trial_scorer
 from nets import load_net, loads_net, save_net, seed_net
 from nets.edit import add_neuron, add_synapse
 from nets.errors import InputError
@@ -87,9 +87,19 @@ def test_budget_accounting_is_exact(evaluations):
             net, scorer(evaluator, calls=calls), evaluations=evaluations, tolerance=0.02
         )
     assert len(calls) == result.evaluations == evaluations  # more candidates than budget
+    assert max_evaluations(net) + 1 > evaluations
     assert len(result.steps) == max(0, evaluations - 1)  # the first call is the reference
     if evaluations == 0:
         assert result.net == net and math.isnan(result.fitness)
+
+
+def test_pruning_never_needs_more_than_max_evaluations():
+    net, _ = walker_with_a_useless_neuron()
+    with Evaluator(1) as evaluator:
+        for bulk in (True, False):
+            result = prune_net(net, scorer(evaluator), evaluations=1000, tolerance=0.3, bulk=bulk)
+            assert result.evaluations <= max_evaluations(net, bulk) + 1
+            assert result.fitness >= max(s.fitness for s in result.steps if s.kept) * 0.7 - 1e-12
 
 
 def test_a_known_reference_saves_its_evaluation_and_gives_the_same_result():

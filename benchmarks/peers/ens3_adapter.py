@@ -41,7 +41,7 @@ from evo.config import (
 )
 from evo.evaluate import TrialReport
 from evo.population import Individual, variation_rng
-from evo.prune import PruneResult, config_scorer, prune_net
+from evo.prune import PruneResult, config_scorer, max_evaluations, prune_net
 from evo.run import Evolution, needs_trials, start_run
 from evo.setup import Prepared, check_semantics
 from evo.tasks import interface_of, interface_world
@@ -100,8 +100,10 @@ class Ens3Settings:
     its trials once, so the budget buys about twice as many new nets; best on the tuning
     seeds). Every trial counts against the budget either way."""
     prune_share: float = 0.0
-    """Share of the budget kept back for pruning the best net at the end (0: none):
-    evolution stops when only this share is left, then :func:`evo.prune.prune_net`
+    """Most of the budget kept back for pruning the best net at the end (0: no pruning):
+    evolution stops when what is left is what pruning the best net so far can need at
+    most (:func:`evo.prune.max_evaluations`), or this share, whichever is less; then
+    :func:`evo.prune.prune_net`
     removes hidden neurons and synapses of the best net seen, scoring each candidate on
     the trials of that net's own evaluation (every candidate's trials are charged to the
     budget and recorded). The run reports the pruned net with its own fitness on those
@@ -389,12 +391,21 @@ class Ens3Method:
                 task=task,
                 settings=self.options,
             )
-            reserve = int(round(self.options.prune_share * scorer.budget.limit))
-            scorer.budget.limit -= reserve  # evolution stops where pruning's share begins
+            full = scorer.budget.limit
+            cap = int(round(self.options.prune_share * full))
             generation = 0
-            while scorer.budget.nets_that_fit(1, task) > 0:
+            while True:
+                # evolution stops where pruning's reserve begins: what pruning the best net
+                # so far can need at most, and never more than prune_share of the budget
+                reserve = cap
+                if cap > 0 and evolution.best is not None:
+                    need = max_evaluations(evolution.best[0].net, self.options.prune_bulk)
+                    reserve = min(cap, need * task.trials_per_net)
+                scorer.budget.limit = full - reserve
+                if scorer.budget.nets_that_fit(1, task) == 0:
+                    break
                 evolution.step(generation)
                 generation += 1
-            scorer.budget.limit += reserve
+            scorer.budget.limit = full
             if self.options.prune_share > 0:
                 evolution.prune_recorded_best()
