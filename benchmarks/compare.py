@@ -55,8 +55,8 @@ ENS3_COST = {"cost_neuron": 0.02, "cost_synapse": 0.01, "connectivity": 0.25, "m
 """ens3-cost: ENS3 with EvoSun-style size costs in its selection (not in the recorded
 fitness) and sparser, fewer inserted neurons (the best of the tuning runs, see compare.md)."""
 ENS3_PRUNE = {"prune_share": 0.1, "prune_tolerance": 0.04}
-"""ens3-prune: ENS3 (the ens3 settings) that spends the last share of its budget on greedily
-pruning its best net (``evo.prune``); it reports the pruned net and its own fitness."""
+"""ens3-prune: ENS3 (the ens3 settings) that keeps back at most this share of its budget for
+greedily pruning its best net (``evo.prune``); it reports the pruned net with its own fitness."""
 PEER_PACKAGES = {"neat": "neat-python", "cma": "cma"}
 """Import name -> distribution name of the optional peers."""
 NOTES_MARKER = "<!-- notes: text below this line is kept when the table is regenerated -->"

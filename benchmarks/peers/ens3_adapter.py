@@ -4,8 +4,10 @@ The run lives in a temporary run directory (the engine checkpoints every generat
 :class:`BudgetedEvolution` changes the engine's loop at the budget only: it evaluates no
 more of a generation than still fits (the last generation may be cut short), hands
 every evaluation to the benchmark's recorder (the engine's raw fitness, without size
-costs, like every other method's), and switches the size costs on when
-``cost_start`` / ``cost_plateau`` say so. Whether survivors are evaluated again is the
+costs, like every other method's), switches the size costs on when
+``cost_start`` / ``cost_plateau`` say so, restarts a stalled population
+(``restart_after``) and, with ``prune_share``, ends by pruning the best net seen
+(:mod:`evo.prune`) and reporting the pruned net. Whether survivors are evaluated again is the
 engine's ``population.reevaluate``; every trial run is charged to the budget.
 
 Operator settings are configs/quickstart.yaml's except where a field says otherwise
