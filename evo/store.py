@@ -11,6 +11,7 @@ Layout (``DIR``)::
     events.log       resumes, control changes, failed individuals, interruptions
     best/gen-NNNNN.yaml   best net of each generation
     best.yaml        best net of the last evaluated generation
+    best-pruned.yaml that net pruned (config section ``prune``; after the generation limit)
     best/POP/gen-NNNNN.yaml, best-POP.yaml   the same per population (co-evolution only,
                      where best.yaml is the best team's assembled hexapod net)
     fitness.png      best / mean / median fitness over generations
