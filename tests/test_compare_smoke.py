@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -189,3 +190,71 @@ def test_costs_act_on_selection_only_and_late_costs_let_nets_grow_first() -> Non
 
     assert grown(runs["costly"][early]) < grown(runs["late"][early])
     assert runs["late"][early] == runs["free"][early]
+
+
+def test_ens3_prune_reports_the_pruned_net_with_its_own_fitness() -> None:
+    """compare.py's ens3-prune: evolution stops where the pruning reserve begins (at most
+    prune_share of the budget), every pruning candidate is charged and recorded, and the
+    run reports the pruned net with the fitness it scored (within the tolerance of the
+    unpruned best's)."""
+    method = compare.make_method("ens3-prune", None, None)  # type: ignore[arg-type]
+    assert method.options.prune_share == compare.ENS3_PRUNE["prune_share"] > 0
+    settings = replace(method.options, prune_share=0.4)
+    budget = 121
+    with Evaluator(1) as evaluator:
+        result = run_method(
+            Ens3Method(settings, name="ens3-prune"),
+            TASK,
+            budget=budget,
+            seed=3,
+            evaluator=evaluator,
+        )
+        plain = run_method(
+            Ens3Method(replace(settings, prune_share=0.0), name="ens3-prune"),
+            TASK,
+            budget=budget,
+            seed=3,
+            evaluator=evaluator,
+        )
+    per_net = TASK.trials_per_net
+    assert result.trials_used <= budget
+    assert [e.trials_used for e in result.evaluations] == list(
+        range(per_net, result.trials_used + 1, per_net)
+    )
+    evolved = (budget - 48) // per_net  # the reserve is at most 0.4 x 121 = 48 trials
+    assert result.evaluations[:evolved] == plain.evaluations[:evolved]
+    pairs = zip(result.evaluations, plain.evaluations, strict=False)
+    split = next(k for k, (a, b) in enumerate(pairs) if a != b)  # where pruning starts
+    unpruned = max(e.fitness for e in result.evaluations[:split])
+    assert result.best_fitness >= unpruned - settings.prune_tolerance * abs(unpruned)
+    assert any(
+        (e.fitness, e.hidden, e.synapses) == (result.best_fitness, result.hidden, result.synapses)
+        for e in result.evaluations
+    )
+    best = max(result.evaluations[:split], key=lambda e: e.fitness)
+    assert result.hidden + result.synapses < best.hidden + best.synapses
+    assert result.best_so_far([budget])[0] == result.best_fitness
+
+
+def test_restart_replaces_a_stalled_population_and_keeps_the_best_seen() -> None:
+    """restart_after: the run is the plain one until the first restart, which evaluates
+    the seed net (the empty net) afresh; the result is the best net seen over all."""
+    runs = {}
+    for after in (0, 1):
+        with Evaluator(1) as evaluator:
+            runs[after] = run_method(
+                Ens3Method(Ens3Settings(restart_after=after)),
+                TASK,
+                budget=200,
+                seed=3,
+                evaluator=evaluator,
+            )
+    plain, restarted = runs[0].evaluations, runs[1].evaluations
+    first = Ens3Settings().population_size
+    assert plain[:first] == restarted[:first]
+    assert plain != restarted
+    fresh = [k for k, e in enumerate(restarted) if k >= first and e.synapses == 0]
+    assert fresh, "a restart evaluates the empty seed net again"
+    assert plain[: fresh[0]] == restarted[: fresh[0]]
+    assert runs[1].best_fitness == max(e.fitness for e in restarted)
+    assert runs[1].trials_used == 200

@@ -4,8 +4,10 @@ The run lives in a temporary run directory (the engine checkpoints every generat
 :class:`BudgetedEvolution` changes the engine's loop at the budget only: it evaluates no
 more of a generation than still fits (the last generation may be cut short), hands
 every evaluation to the benchmark's recorder (the engine's raw fitness, without size
-costs, like every other method's), and switches the size costs on when
-``cost_start`` / ``cost_plateau`` say so. Whether survivors are evaluated again is the
+costs, like every other method's), switches the size costs on when
+``cost_start`` / ``cost_plateau`` say so, restarts a stalled population
+(``restart_after``) and, with ``prune_share``, ends by pruning the best net seen
+(:mod:`evo.prune`) and reporting the pruned net. Whether survivors are evaluated again is the
 engine's ``population.reevaluate``; every trial run is charged to the budget.
 
 Operator settings are configs/quickstart.yaml's except where a field says otherwise
@@ -40,10 +42,12 @@ from evo.config import (
     WeightChange,
 )
 from evo.evaluate import TrialReport
-from evo.population import Individual
+from evo.population import Individual, variation_rng
+from evo.prune import PruneResult, config_scorer, max_evaluations, prune_net
 from evo.run import Evolution, needs_trials, start_run
 from evo.setup import Prepared, check_semantics
 from evo.tasks import interface_of, interface_world
+from evo.variation import vary
 from nets import Net, Synapse
 from nets.seeds.basic import empty
 
@@ -97,6 +101,25 @@ class Ens3Settings:
     EvoSun), re-evaluated and averaged ('average'), or never ('never': each net costs
     its trials once, so the budget buys about twice as many new nets; best on the tuning
     seeds). Every trial counts against the budget either way."""
+    prune_share: float = 0.0
+    """Most of the budget kept back for pruning the best net at the end (0: no pruning):
+    evolution stops when what is left is what pruning the best net so far can need at
+    most (:func:`evo.prune.max_evaluations`), or this share, whichever is less; then
+    :func:`evo.prune.prune_net`
+    removes hidden neurons and synapses of the best net seen, scoring each candidate on
+    the trials of that net's own evaluation (every candidate's trials are charged to the
+    budget and recorded). The run reports the pruned net with its own fitness on those
+    trials, even where the unpruned net scored higher."""
+    prune_tolerance: float = 0.02
+    """A removal is kept if the fitness drops by at most this share of the best net's."""
+    prune_bulk: bool = True
+    """Try the weakest half, quarter, ... of the synapses at once before single ones."""
+    restart_after: int = 0
+    """If > 0: once the best raw fitness of the population (since its start or last
+    restart) has not improved for this many generations, the population is replaced by
+    a fresh start population (the seed net and varied copies of it, as generation 0),
+    as CMA-ES restarts itself. The best net seen stays the run's result (the recorder
+    keeps it); the fresh nets cost their trials as any."""
     seed_net: str = "empty"
     """'empty' (the thesis' start: no synapses) or 'direct': as NEAT's full_direct
     start, generation 0 is ``population_size`` seed nets, each with every input wired to
@@ -204,6 +227,14 @@ class BudgetedEvolution(Evolution):
         self.costs_on = not delayed_costs(settings)
         self.plateau_best = -math.inf
         self.plateau_since = 0
+        self.restart_best = -math.inf
+        self.restart_since = 0
+        self.restarts = 0
+        self.since_restart = -math.inf
+        """Best raw fitness evaluated since the last restart (or the start)."""
+        self.recorded: dict[tuple[int, int], float] = {}
+        self.best: tuple[Individual, int] | None = None
+        """The recorder's best net as (individual, generation of its evaluation)."""
 
     def evaluate(
         self, population: list[Individual], config: RunConfig, generation: int
@@ -220,10 +251,42 @@ class BudgetedEvolution(Evolution):
             if individual.id in self.latest:
                 # the benchmark's fitness: this evaluation's, without size costs
                 self.scorer.budget.used += self.task.trials_per_net
-                self.scorer.recorder.add(
-                    self.scorer.budget.used, individual.net, self.latest[individual.id]
-                )
+                raw = self.latest[individual.id]
+                self.recorded[(generation, individual.id)] = raw
+                if math.isfinite(raw):
+                    self.since_restart = max(self.since_restart, raw)
+                if math.isfinite(raw) and raw > self.scorer.recorder.best_fitness:
+                    self.best = (individual, generation)
+                self.scorer.recorder.add(self.scorer.budget.used, individual.net, raw)
         return evaluated, trials
+
+    def prune_recorded_best(self) -> PruneResult | None:
+        """Prune the best net recorded with what is left of the budget (see prune_share)."""
+        if self.best is None:
+            return None
+        individual, generation = self.best
+        budget, task, recorder = self.scorer.budget, self.task, self.scorer.recorder
+
+        def charge(net: Net, fitness: float) -> None:
+            budget.used += task.trials_per_net
+            recorder.add(budget.used, net, fitness)
+
+        config = self.state.config
+        score = config_scorer(self.evaluator, config, generation, individual.id, charge)
+        result = prune_net(
+            individual.net,
+            score,
+            evaluations=budget.nets_that_fit(budget.remaining, task),
+            tolerance=self.settings.prune_tolerance,
+            bulk=self.settings.prune_bulk,
+            reference=self.latest_raw(individual, generation),
+        )
+        recorder.settle(result.net, result.fitness)
+        return result
+
+    def latest_raw(self, individual: Individual, generation: int) -> float:
+        """The recorded raw fitness of ``individual``'s evaluation in ``generation``."""
+        return self.recorded[(generation, individual.id)]
 
     def _fitness(
         self,
@@ -252,7 +315,42 @@ class BudgetedEvolution(Evolution):
                 self.costs_on = True
                 self.state.config = replace(self.state.config, cost=full_costs(settings))
                 self.event(f"generation {generation}: size costs on")
+        if settings.restart_after > 0 and generation > 0:
+            best = self.since_restart
+            if best > self.restart_best:
+                self.restart_best, self.restart_since = best, generation
+            elif generation - self.restart_since >= settings.restart_after:
+                self.restart_since, self.restart_best = generation, -math.inf
+                self.since_restart = -math.inf
+                self.restarts += 1
+                self.event(f"generation {generation}: restart {self.restarts}")
+                self.fresh_start(generation)
+                return
         super().step(generation)
+
+    def fresh_start(self, generation: int) -> None:
+        """Generation ``generation`` as a new start population (see ``restart_after``):
+        the seed nets, then varied copies of them up to N, with new ids and this
+        generation's variation streams."""
+        state = self.state
+        config = state.config.at(generation)
+        members = [
+            Individual(id=state.next_id + k, net=net, parent=None, born=generation)
+            for k, net in enumerate(state.seeds)
+        ]
+        next_id = state.next_id + len(members)
+        while len(members) < config.population.size:
+            source = state.seeds[(next_id - state.next_id) % len(state.seeds)]
+            rng = variation_rng(config.seed, generation, next_id)
+            net = vary(source, config.variation, config.restrictions, config.mode, rng)
+            members.append(Individual(id=next_id, net=net, parent=None, born=generation))
+            next_id += 1
+        state.next_id = next_id
+        population, evaluations = self.evaluate(members, config, generation)
+        state.population = population
+        state.generation = generation
+        self.record(generation, config, evaluations, 0.0)
+        self.store.save_checkpoint(state)
 
     def plot(self) -> None:
         """No fitness.png: the benchmark times the method, not the run directory's figure."""
@@ -295,7 +393,21 @@ class Ens3Method:
                 task=task,
                 settings=self.options,
             )
+            full = scorer.budget.limit
+            cap = int(round(self.options.prune_share * full))
             generation = 0
-            while scorer.budget.nets_that_fit(1, task) > 0:
+            while True:
+                # evolution stops where pruning's reserve begins: what pruning the best net
+                # so far can need at most, and never more than prune_share of the budget
+                reserve = cap
+                if cap > 0 and evolution.best is not None:
+                    need = max_evaluations(evolution.best[0].net, self.options.prune_bulk)
+                    reserve = min(cap, need * task.trials_per_net)
+                scorer.budget.limit = full - reserve
+                if scorer.budget.nets_that_fit(1, task) == 0:
+                    break
                 evolution.step(generation)
                 generation += 1
+            scorer.budget.limit = full
+            if self.options.prune_share > 0:
+                evolution.prune_recorded_best()
