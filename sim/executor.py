@@ -210,8 +210,6 @@ def _loop(
 ) -> None:
     steps, warmup = result.steps, result.warmup
     lowest = world.terrain.lowest - BELOW_GROUND  # type: ignore[union-attr]
-    body, joints = world.body_position, world.joint_state
-    contacts, feet_z = world.foot_contacts, world.feet_z
     log = TrialLog(
         steps,
         world.n_motors,
@@ -220,13 +218,14 @@ def _loop(
         max_velocity=MAX_JOINT_VELOCITY,
         lowest=lowest,
     )
-    log.start(body)
-    update, advance, keep = world.update, world.step, log.keep
+    log.start(world.body_position)
+    update, advance = world.update, world.step
+    keep = log.keeper(world.state, world.net_motors, world.foot_contacts)
     logged = 0
     for t in range(steps):
         motors = update(compiled)  # sense -> net step -> act, one compiled call and a servo call
         advance(physics_steps)
-        if not keep(t, joints, motors, contacts, body, feet_z):  # a blown-up step is not kept
+        if not keep(t):  # a blown-up step is not kept
             result.failed = True
             result.failure = _failure(world, lowest)
             break

@@ -7,17 +7,25 @@ in the order the loop ran it (``np.cumsum`` adds row after row; a row's own sum 
 reduction as before), so the terms are bit for bit those of per-step accumulation.
 
 The rows are written, after a check that the physics has not blown up, in one compiled
-call per net step (:meth:`TrialLog.keep`): as four numpy row copies and three checks this
-cost about 10 us per step on the rail and 35 us on the hexapod, cold after the physics.
+call per net step (:meth:`TrialLog.keeper`): as four numpy row copies and three checks this
+cost about 10 us per step on the rail and 35 us on the hexapod, cold after the physics. The
+call reads the world's state buffer (``sim.state_read``) and writes one float buffer of the
+log, so it takes five arrays, bound once per trial (``functools.partial``: no Python frame
+per call).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 
 import numba
 import numpy as np
+
+from sim.buffers import rows
+from sim.state_read import state_views
 
 
 @dataclass
@@ -43,7 +51,7 @@ class TrialSums:
 class TrialLog:
     """Preallocated rows, one per net step: the joint state (angles, velocities, torques,
     as ``World.joint_state``), motor outputs, foot contacts and the body position, written
-    by :meth:`keep` (or directly into the row views)."""
+    by :meth:`keeper`'s function (or directly into the row views)."""
 
     def __init__(
         self,
@@ -59,47 +67,30 @@ class TrialLog:
         """A joint this fast (rad/s), or NaN, means the physics has blown up."""
         self.lowest = lowest
         """The body or a foot at or below this height (or NaN) has fallen through the ground."""
-        self._limits = np.array([max_velocity, lowest])
-        """Both limits in one array: one argument of the compiled call instead of two floats."""
-        self.joints = np.zeros((steps, 3, n_joints))
+        self._floats = np.zeros(2 + steps * 3 * n_joints + (steps + 2) * n_motors + (steps + 1) * 3)
+        """Every float row in one buffer (:func:`_log_views`): the two limits, the joint
+        states, the motors (after two rows of zeros: the motors "before" the trial, for the
+        second difference), the body positions (after row 0: the body before the first step,
+        the x the first advance is measured from)."""
+        limits, self.joints, self._motors, self._body = _log_views(self._floats, steps, n_joints)
+        limits[:] = (max_velocity, lowest)
         self.angles, self.velocities, self.torques = self.joints.transpose(1, 0, 2)
-        # two rows of zeros first: the motors "before" the trial, for the second difference
-        self._motors = np.zeros((steps + 2, n_motors))
         self.motors = self._motors[2:]
         self.contacts = np.zeros((steps, n_legs), dtype=bool)
-        # row 0 is the body before the first step: the x the first advance is measured from
-        self._body = np.zeros((steps + 1, 3))
         self.body = self._body[1:]
 
     def start(self, body: np.ndarray) -> None:
         """The body position before the first step."""
         self._body[0] = body
 
-    def keep(
-        self,
-        t: int,
-        joints: np.ndarray,
-        motors: np.ndarray,
-        contacts: np.ndarray,
-        body: np.ndarray,
-        feet_z: np.ndarray,
-    ) -> bool:
-        """Write row ``t`` (joint state (3, joints), motor outputs, foot contacts, body
-        position) if the physics is sound: every joint slower than ``max_velocity``, the
-        body and every foot (``feet_z``) above ``lowest``. False, writing nothing, if not."""
-        return _keep(
-            t,
-            joints,
-            motors,
-            contacts,
-            body,
-            feet_z,
-            self._limits,
-            self.joints,
-            self.motors,
-            self.contacts,
-            self.body,
-        )
+    def keeper(
+        self, state: np.ndarray, motors: np.ndarray, contacts: np.ndarray
+    ) -> Callable[[int], bool]:
+        """``keep(t)``: write row ``t`` from a world's state buffer (``sim.state_read``: joint
+        state, body position; its foot frames give the feet's heights), its motor outputs
+        and foot contacts, if the physics is sound: every joint slower than ``max_velocity``,
+        the body and every foot above ``lowest``. False, writing nothing, if not."""
+        return partial(_keep, state, motors, contacts, self._floats, self.contacts)
 
     def sums(self, warmup: int, logged: int, standing: float) -> TrialSums:
         """Sums over the counted steps ``warmup`` .. ``logged - 1`` (``logged`` rows were
@@ -142,33 +133,52 @@ def _running_rows(rows: np.ndarray) -> np.ndarray:
     return np.cumsum(np.concatenate([start, rows]), axis=0)[-1]
 
 
+@numba.njit(cache=True)
+def _log_views(
+    floats: np.ndarray, steps: int, n_joints: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The log's float buffer as views: limits (max_velocity, lowest), joint states
+    (steps, 3, joints), motors (steps + 2, motors), body positions (steps + 1, 3)."""
+    size = floats.itemsize
+    joints = 2 + steps * 3 * n_joints
+    n_motors = (floats.shape[0] - joints - (steps + 1) * 3) // (steps + 2)
+    body = joints + (steps + 2) * n_motors
+    return (
+        floats[:2],
+        np.lib.stride_tricks.as_strided(
+            floats[2:joints], (steps, 3, n_joints), (3 * n_joints * size, n_joints * size, size)
+        ),
+        rows(floats, joints, steps + 2, n_motors),
+        rows(floats, body, steps + 1, 3),
+    )
+
+
 @numba.njit(cache=True, error_model="numpy")
 def _keep(
-    t: int,
-    joints: np.ndarray,
+    state: np.ndarray,
     motors: np.ndarray,
     contacts: np.ndarray,
-    body: np.ndarray,
-    feet_z: np.ndarray,
-    limits: np.ndarray,
-    log_joints: np.ndarray,
-    log_motors: np.ndarray,
+    floats: np.ndarray,
     log_contacts: np.ndarray,
-    log_body: np.ndarray,
+    t: int,
 ) -> bool:
-    """:meth:`TrialLog.keep`; ``limits`` holds max_velocity and lowest (written as
-    ``not x < limit`` so that NaN fails every test)."""
+    """:meth:`TrialLog.keeper`'s ``keep(t)`` (the tests are written as ``not x < limit``
+    so that NaN fails every one)."""
+    joints, body, _, frames, _, _ = state_views(state, contacts.shape[0])
+    limits, log_joints, log_motors, log_body = _log_views(
+        floats, log_contacts.shape[0], joints.shape[1]
+    )
     max_velocity, lowest = limits[0], limits[1]
     for velocity in joints[1]:
         if not abs(velocity) < max_velocity:
             return False
     if not body[2] > lowest:
         return False
-    for z in feet_z:
-        if not z > lowest:
+    for foot in range(frames.shape[0]):
+        if not frames[foot, 2] > lowest:
             return False
     log_joints[t] = joints
-    log_motors[t] = motors
+    log_motors[t + 2] = motors
     log_contacts[t] = contacts
-    log_body[t] = body
+    log_body[t + 1] = body
     return True

@@ -21,8 +21,9 @@ from __future__ import annotations
 
 import os
 import typing
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -189,7 +190,7 @@ class World:
         (
             self._joint_map,
             self._sensors,
-            self._net_motors,
+            self.net_motors,
             self.motor_command,
             self._targets,
         ) = control_views(self._control, self.n_sensors)
@@ -204,8 +205,9 @@ class World:
         self._velocity_gains = [morph.servo.velocity_gain] * n_joints
         self._joint_ids: list[int] = []
         # State read after every step(): views into one buffer, overwritten in place.
-        self._state = np.zeros(state_size(n_joints, len(legs)))
-        """The float state read after every step, one buffer (``sim.state_read``'s layout)."""
+        self.state = np.zeros(state_size(n_joints, len(legs)))
+        """The float state read after every step, one buffer (``sim.state_read``'s layout);
+        the arrays below are views into it."""
         (
             self.joint_state,
             self.body_position,
@@ -213,7 +215,7 @@ class World:
             self.foot_frames,
             self.foot_forces,
             self.foot_readings,
-        ) = state_views(self._state, len(legs))
+        ) = state_views(self.state, len(legs))
         """joint_state: rows joint_angles, joint_velocities, joint_torques (filled in one
         call per step and logged as one row by the executor). foot_forces: the sum of the
         contact normal forces on each foot (N). foot_frames: the tibia link frame of each
@@ -354,6 +356,7 @@ class World:
             rail=self._rail(),
         )
         self._configure_robot()
+        self._bind_calls()
         terrain = self.terrain
         # where the plane (bodies[0]) really is: the computed readings assume rays meet it there
         plane = p.getBasePositionAndOrientation(terrain.bodies[0], physicsClientId=c)
@@ -368,6 +371,7 @@ class World:
         c, robot, morph = self.client, self.robot, self.morph
         assert robot is not None
         self._leg_of_foot = {foot: leg for leg, foot in enumerate(robot.feet)}
+        self._body_id = robot.body_id
         self._joint_ids = [
             robot.backbone_joint if slot is None else robot.leg_joints[3 * slot[0] + slot[1]]
             for slot in self.joint_slots
@@ -404,6 +408,27 @@ class World:
             )
             if self.options.friction_anchor:
                 p.changeDynamics(robot.body_id, foot, frictionAnchor=1, physicsClientId=c)
+
+    def _bind_calls(self) -> None:
+        """The per-update pybullet calls on this robot, their arguments bound once per
+        reset (``functools.partial`` calls them from C: no look-ups per update)."""
+        c, robot = self.client, self.robot
+        assert robot is not None
+        body = robot.body_id
+        self._query_contacts = partial(p.getContactPoints, bodyA=body, physicsClientId=c)
+        self._query_joints = partial(p.getJointStates, body, self._state_joints, physicsClientId=c)
+        self._query_links = partial(p.getLinkStates, body, robot.feet, physicsClientId=c)
+        self._query_base = self._base_query()
+        self._servo_call = partial(
+            p.setJointMotorControlArray,
+            body,
+            self._joint_ids,
+            p.POSITION_CONTROL,
+            forces=self._forces,
+            positionGains=self._position_gains,
+            velocityGains=self._velocity_gains,
+            physicsClientId=c,
+        )
 
     def sense(self) -> np.ndarray:
         """Sensor vector: angles mapped to [-1, 1] and foot readings, plus noise (the sensor
@@ -442,11 +467,10 @@ class World:
         call unless the VAAM layer (Python) sits between the net and the servos. Returns the
         net's motor outputs, in a buffer the next update may overwrite (copy to keep)."""
         if self.vaam is not None:
-            motors = net.step(self.sense())
+            motors = self.net_motors
+            motors[:] = net.step(self.sense())
             self.act(motors)
             return motors
-        motors = self._net_motors
-        floats, ints = net.buffers
         row = control_step(
             self.joint_angles,
             self.foot_readings,
@@ -455,8 +479,7 @@ class World:
             self._noise_row,
             self._noisy,
             self._control,
-            floats,
-            ints,
+            *net.buffers,
         )
         if row < 0:
             raise ValueError(
@@ -464,7 +487,7 @@ class World:
             )
         self._use_noise_row(row)
         self._send_targets(self._targets)
-        return motors
+        return self.net_motors
 
     def _use_noise_row(self, row: int) -> None:
         """Make ``row`` (what the compiled act returned) the next update's row of noise,
@@ -508,18 +531,7 @@ class World:
         """Servo targets (joint positions), all joints in one call (the velocity clamp
         stays from :meth:`_start_servos`; resending an unchanged target changes nothing: the
         motor keeps no other state)."""
-        robot = self.robot
-        assert robot is not None
-        p.setJointMotorControlArray(
-            robot.body_id,
-            self._joint_ids,
-            p.POSITION_CONTROL,
-            targetPositions=targets.tolist(),
-            forces=self._forces,
-            positionGains=self._position_gains,
-            velocityGains=self._velocity_gains,
-            physicsClientId=self.client,
-        )
+        self._servo_call(targetPositions=targets.tolist())
 
     def step(self, n: int = 10) -> None:
         """Advance ``n`` physics steps, then read the state once.
@@ -532,7 +544,7 @@ class World:
             total = np.zeros(len(self.legs))
             for _ in range(n - 1):
                 p.stepSimulation(physicsClientId=c)
-                total += self._per_foot(self._contacts_now())[1]
+                total += self._per_foot(self._query_contacts())[1]
             p.stepSimulation(physicsClientId=c)
             self._read_state()
             self.foot_forces += total
@@ -542,14 +554,10 @@ class World:
             p.stepSimulation(physicsClientId=c)
         self._read_state()
 
-    def _contacts_now(self) -> tuple:
-        """pybullet's contact points of the robot now."""
-        return p.getContactPoints(bodyA=self.robot.body_id, physicsClientId=self.client)
-
-    def _per_foot(self, found: tuple) -> tuple[list[bool], list[float]]:
-        """Per foot, from ``found`` (:meth:`_contacts_now`): whether it touches anything
-        but the robot, and the sum of those contacts' normal forces (N)."""
-        body, leg_of = self.robot.body_id, self._leg_of_foot
+    def _per_foot(self, found: tuple) -> tuple[tuple[bool, ...], tuple[float, ...]]:
+        """Per foot, from ``found`` (``getContactPoints`` of the robot): whether it touches
+        anything but the robot, and the sum of those contacts' normal forces (N)."""
+        body, leg_of = self._body_id, self._leg_of_foot
         touching = [False] * len(leg_of)
         forces = [0.0] * len(leg_of)
         for contact in found:
@@ -557,31 +565,27 @@ class World:
             if leg is not None and contact[2] != body:
                 touching[leg] = True
                 forces[leg] += contact[9]
-        return touching, forces
+        return tuple(touching), tuple(forces)
 
     def step_physics_only(self, n: int) -> None:
         """Advance without reading state (benchmarks: the raw physics cost)."""
         for _ in range(n):
             p.stepSimulation(physicsClientId=self.client)
 
-    def _base_pose(self) -> tuple:
-        """The base's (position, orientation quaternion) now."""
+    def _base_query(self) -> Callable[[], tuple]:
+        """A function giving the base's (position, orientation quaternion) now."""
         raise NotImplementedError
 
     def _read_state(self) -> None:
         """Body pose, joint state, foot frames and readings, foot contacts and forces."""
-        robot = self.robot
-        assert robot is not None
-        c, body = self.client, robot.body_id
-        # every query first, then their answers unpacked
-        found = self._contacts_now()
-        joints = p.getJointStates(body, self._state_joints, physicsClientId=c)
-        links = p.getLinkStates(body, robot.feet, physicsClientId=c)
-        base = self._base_pose()
+        # every query first (pybullet's code stays warm), then their answers unpacked
+        found = self._query_contacts()
+        joints = self._query_joints()
+        links = self._query_links()
+        base = self._query_base()
         touching, forces = self._per_foot(found)
         angles, velocities, _, torques = zip(*joints, strict=True)
         _, _, _, _, places, turns = zip(*links, strict=True)
-        sensors = self.feet_sensors
         if read_robot(
             base,
             angles,
@@ -589,14 +593,14 @@ class World:
             torques,
             places,
             turns,
-            tuple(touching),
-            tuple(forces),
+            touching,
+            forces,
             self._sliders,
-            self._state,
+            self.state,
             self.foot_contacts,
-            *sensors.kernel_args,
+            *self.feet_sensors.kernel_args,
         ):
-            sensors.cast_marked(self.foot_readings)
+            self.feet_sensors.cast_marked(self.foot_readings)
 
     @property
     def foot_positions(self) -> np.ndarray:
@@ -672,8 +676,8 @@ class RailWorld(World):
         )
         self._state_joints = list(robot.slider_joints) + list(robot.leg_joints)
 
-    def _base_pose(self) -> tuple:
-        return FIXED_BASE  # the body's x and z are the first two joint states
+    def _base_query(self) -> Callable[[], tuple]:
+        return _fixed_base  # the body's x and z are the first two joint states
 
 
 class HexapodWorld(World):
@@ -696,10 +700,15 @@ class HexapodWorld(World):
         super()._configure_robot()
         self._state_joints = list(self._joint_ids)
 
-    def _base_pose(self) -> tuple:
+    def _base_query(self) -> Callable[[], tuple]:
         robot = self.robot
         assert robot is not None
-        return p.getBasePositionAndOrientation(robot.body_id, physicsClientId=self.client)
+        return partial(p.getBasePositionAndOrientation, robot.body_id, physicsClientId=self.client)
+
+
+def _fixed_base() -> tuple:
+    """The rail's base pose (:data:`~sim.state_read.FIXED_BASE`)."""
+    return FIXED_BASE
 
 
 WORLD_KINDS = ("rail", "hexapod")

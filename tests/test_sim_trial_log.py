@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from sim.state_read import state_size, state_views
 from sim.trial_log import TrialLog
 
 
@@ -72,23 +73,23 @@ def test_sums_equal_per_step_accumulation(joints, legs, warmup, logged):
 
 
 def sound_state(joints: int = 3, legs: int = 1):
-    """A joint state (3, joints), motors, contacts, body position and feet heights."""
-    state = np.full((3, joints), 0.5)
-    return (
-        state,
-        np.full(joints, 0.25),
-        np.ones(legs, dtype=bool),
-        np.array([0.1, 0, 0.07]),
-        (np.full(legs, 0.01)),
-    )
+    """A world's state buffer (``sim.state_read`` layout) of a sound step, its views (joint
+    state (3, joints), body position, foot frames), motors and contacts."""
+    state = np.zeros(state_size(joints, legs))
+    joint_state, body, _, frames, _, _ = state_views(state, legs)
+    joint_state[:] = 0.5
+    body[:] = (0.1, 0, 0.07)
+    frames[:, 2] = 0.01
+    return state, joint_state, body, frames, np.full(joints, 0.25), np.ones(legs, dtype=bool)
 
 
 def test_keep_writes_the_row_of_a_sound_step():
     log = TrialLog(10, 3, 3, 1, max_velocity=50.0, lowest=-0.05)
-    joints, motors, contacts, body, feet = sound_state()
-    assert log.keep(4, joints, motors, contacts, body, feet)
+    state, joints, body, _, motors, contacts = sound_state()
+    assert log.keeper(state, motors, contacts)(4)
     assert np.array_equal(log.joints[4], joints) and np.array_equal(log.motors[4], motors)
     assert np.array_equal(log.contacts[4], contacts) and np.array_equal(log.body[4], body)
+    assert not log.joints[3].any() and not log.motors[5].any() and not log.body[3].any()
 
 
 @pytest.mark.parametrize(
@@ -97,7 +98,7 @@ def test_keep_writes_the_row_of_a_sound_step():
 )
 def test_keep_refuses_a_blown_up_step_and_writes_nothing(broken):
     log = TrialLog(10, 3, 3, 2, max_velocity=50.0, lowest=-0.05)
-    joints, motors, contacts, body, feet = sound_state(legs=2)
+    state, joints, body, frames, motors, contacts = sound_state(legs=2)
     if broken == "nan velocity":
         joints[1, 2] = np.nan
     elif broken == "fast joint":
@@ -107,8 +108,8 @@ def test_keep_refuses_a_blown_up_step_and_writes_nothing(broken):
     elif broken == "body below":
         body[2] = -0.05
     elif broken == "foot below":
-        feet[1] = -0.06
+        frames[1, 2] = -0.06
     else:
-        feet[0] = np.nan
-    assert not log.keep(4, joints, motors, contacts, body, feet)
+        frames[0, 2] = np.nan
+    assert not log.keeper(state, motors, contacts)(4)
     assert not log.joints[4].any() and not log.motors[4].any() and not log.body[4].any()
