@@ -6,8 +6,9 @@ For each world:
 (a) raw physics: the scene stepped with constant motor commands (every joint mid range),
     no sensing; a different motion from the trial's, so only a rough reference;
 (b) a full trial through ``run_trial`` (sensing, foot rays, contacts, net, noise, servo
-    commands, fitness terms) with the same number of physics steps, timing the
-    stepSimulation calls inside it: overhead = (trial - its physics) / its physics;
+    commands, fitness terms, the reset) with the same number of physics steps, timing the
+    stepSimulation calls inside it: overhead = (trial - its physics) / its physics, both
+    without the cost of the clock calls (:func:`full_trial`);
 (c) the reproducible reset (robot rebuild) as a share of one trial;
 (d) the floor: the same trial's servo targets replayed by a loop that makes only pybullet
     calls, timed like (b): first the calls a trial strictly needs (read the joints, send
@@ -45,14 +46,24 @@ def raw_physics(world, net_steps: int, clock=time.perf_counter) -> float:
 
 
 def full_trial(world, net, net_steps: int, clock=time.perf_counter) -> tuple[float, float]:
-    """(trial seconds, seconds spent inside stepSimulation during that trial)."""
-    physics = [0.0]
+    """(trial seconds, seconds spent inside stepSimulation during that trial), both without
+    the cost of the timing itself.
+
+    Each block of stepSimulation calls is timed from ``start`` to ``end``; a clock read
+    ``before`` right before ``start`` measures what one clock call costs (``start -
+    before``; ``process_time`` is a system call, about 1 us). An interval holds the physics
+    plus one such cost, the trial three per net update (``before``, ``start``, ``end``),
+    which are taken off both figures: the executor is charged for none of the clock calls."""
+    physics, clocks = [0.0], [0.0]
     original = world.step
 
     def timed_step(n: int = PHYSICS_PER_NET) -> None:
+        before = clock()
         start = clock()
         world.step_physics_only(n)
-        physics[0] += clock() - start
+        end = clock()
+        physics[0] += end - start
+        clocks[0] += start - before
         world._read_state()
 
     world.step = timed_step
@@ -62,7 +73,7 @@ def full_trial(world, net, net_steps: int, clock=time.perf_counter) -> tuple[flo
         total = clock() - start
     finally:
         world.step = original
-    return total, physics[0]
+    return total - 3 * clocks[0], physics[0] - clocks[0]
 
 
 def trial_targets(world, net, net_steps: int) -> list[list[float]]:
