@@ -220,7 +220,9 @@ class World:
         call per step and logged as one row by the executor). foot_forces: the sum of the
         contact normal forces on each foot (N). foot_frames: the tibia link frame of each
         foot, position (x, y, z) then orientation quaternion (x, y, z, w), as
-        ``getLinkStates`` gives them."""
+        ``getLinkStates`` gives them: Bullet's cached link transforms, those of the start of
+        the last physics step (one step older than the joint angles and body pose) and
+        rounded to float32 by pybullet."""
         self.joint_angles, self.joint_velocities, self.joint_torques = self.joint_state
         self.body_orientation[3] = 1.0
         self.foot_contacts = np.zeros(len(legs), dtype=bool)
