@@ -66,9 +66,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def prune_command(args: argparse.Namespace) -> int:
     from evo.evaluate import Evaluator
     from evo.evaluate_command import parse_weights
-    from evo.netevaluator import resolve_scenarios
+    from evo.netevaluator import check_nets_for_world, resolve_scenarios
     from evo.prune import prune_net, trial_scorer
-    from evo.tasks import check_world, option_items, task_terms
+    from evo.tasks import check_fitness_terms, check_world, option_items, task_terms
     from nets import resolve_net, save_net
     from nets.errors import InputError
     from sim.world_options import parse_world_options
@@ -91,11 +91,9 @@ def prune_command(args: argparse.Namespace) -> int:
     check_world(args.world)
     net = resolve_net(args.net)
     scenarios = resolve_scenarios(args.world, args.scenarios)
-    terms, defaults = task_terms(args.world)
-    weights = parse_weights(args.fitness) or dict(defaults)
-    for term in weights:
-        if term not in terms:
-            raise InputError(f"unknown fitness term {term!r}; known: {', '.join(terms)}")
+    check_nets_for_world({args.net: net}, args.world)
+    weights = parse_weights(args.fitness) or dict(task_terms(args.world)[1])
+    check_fitness_terms(args.world, weights)
     world_options = parse_world_options(args.world_option)
     with Evaluator(args.jobs, args.backend) as evaluator:
         score = trial_scorer(

@@ -229,3 +229,5 @@ def test_ens3_prune_writes_the_pruned_net(tmp_path, cli):
     assert small.meta["unpruned_size"] == [9, 14]
     bad = cli("prune", str(source), "--world", "none", "--tolerance", "3")
     assert bad.returncode == 2 and "--tolerance" in bad.stderr
+    wrong = cli("prune", str(source), "--world", "hexapod")
+    assert wrong.returncode == 2 and "world hexapod needs 24 and 18" in wrong.stderr
