@@ -21,37 +21,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         metavar="KEY=VALUE",
         help="parameter of every seed:NAME net (repeatable)",
     )
-    parser.add_argument(
-        "--world", required=True, help="rail:fore|middle|hind, hexapod, none or none:hexapod"
-    )
-    parser.add_argument(
-        "--world-option",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="world setting, e.g. rail_clearance=-0.04 or ground=soft (repeatable)",
-    )
-    parser.add_argument(
-        "--scenarios",
-        nargs="+",
-        default=["all"],
-        metavar="NAME",
-        help="scenario names or 'all' (default)",
-    )
-    parser.add_argument(
-        "--fitness",
-        action="append",
-        default=[],
-        metavar="TERM=WEIGHT",
-        help="fitness term and weight (repeatable; default: the world's, forward_distance=1)",
-    )
-    parser.add_argument("--repeats", type=int, default=20, help="trials per scenario (20)")
-    parser.add_argument("--steps", type=int, default=600, help="counted net steps per trial")
-    parser.add_argument("--warmup", type=int, default=20, help="net steps before counting")
-    parser.add_argument("--noise", type=float, default=0.02, help="sensor/motor noise (0.02)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of noise and terrain draws")
-    parser.add_argument("--jobs", type=int, default=1, help="parallel workers")
-    parser.add_argument("--backend", choices=BACKENDS, default="loky")
+    add_trial_options(parser, scenarios=["all"], trials=("--repeats", 20), steps=600)
     parser.add_argument("--scheduler", metavar="ADDRESS", help="dask scheduler address")
     parser.add_argument("--out", metavar="CSV", help="write the table as CSV")
     parser.add_argument("--no-progress", action="store_true")
@@ -102,6 +72,51 @@ def evaluate_command(args: argparse.Namespace) -> int:
     if args.out:
         print(f"wrote {evaluation.write_csv(args.out)}")
     return 0
+
+
+def add_trial_options(
+    parser: argparse.ArgumentParser,
+    *,
+    scenarios: list[str],
+    trials: tuple[str, int],
+    steps: int,
+) -> None:
+    """The options of commands that run nets in trials (``ens3 evaluate``, ``ens3 prune``):
+    world, scenarios, fitness, trials per scenario, lengths, noise, seed, workers."""
+    parser.add_argument(
+        "--world", required=True, help="rail:fore|middle|hind, hexapod, none or none:hexapod"
+    )
+    parser.add_argument(
+        "--world-option",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="world setting, e.g. rail_clearance=-0.04 or ground=soft (repeatable)",
+    )
+    parser.add_argument(
+        "--scenarios",
+        nargs="+",
+        default=scenarios,
+        metavar="NAME",
+        help=f"scenario names or 'all' (default {' '.join(scenarios)})",
+    )
+    parser.add_argument(
+        "--fitness",
+        action="append",
+        default=[],
+        metavar="TERM=WEIGHT",
+        help="fitness term and weight (repeatable; default: the world's, forward_distance=1)",
+    )
+    flag, count = trials
+    parser.add_argument(flag, type=int, default=count, help=f"trials per scenario ({count})")
+    parser.add_argument(
+        "--steps", type=int, default=steps, help=f"counted net steps per trial ({steps})"
+    )
+    parser.add_argument("--warmup", type=int, default=20, help="net steps before counting")
+    parser.add_argument("--noise", type=float, default=0.02, help="sensor/motor noise (0.02)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of noise and terrain draws")
+    parser.add_argument("--jobs", type=int, default=1, help="parallel workers")
+    parser.add_argument("--backend", choices=BACKENDS, default="loky")
 
 
 def parse_weights(items: list[str]) -> dict[str, float] | None:

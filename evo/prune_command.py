@@ -7,7 +7,7 @@ import math
 from dataclasses import replace
 from pathlib import Path
 
-from evo.evaluate import BACKENDS
+from evo.evaluate_command import add_trial_options
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -19,31 +19,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "of the highest so far (the unpruned net's at first). Writes the pruned net.",
     )
     parser.add_argument("net", metavar="NET", help="net file or seed:NAME")
-    parser.add_argument(
-        "--world", required=True, help="rail:fore|middle|hind, hexapod, none or none:hexapod"
-    )
-    parser.add_argument(
-        "--world-option",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="world setting, e.g. rail_clearance=-0.04 (repeatable)",
-    )
-    parser.add_argument(
-        "--scenarios", nargs="+", default=["flat"], metavar="NAME", help="(default flat)"
-    )
-    parser.add_argument(
-        "--fitness",
-        action="append",
-        default=[],
-        metavar="TERM=WEIGHT",
-        help="fitness term and weight (repeatable; default: the world's)",
-    )
-    parser.add_argument("--trials", type=int, default=1, help="trials per scenario (1)")
-    parser.add_argument("--steps", type=int, default=200, help="counted net steps per trial")
-    parser.add_argument("--warmup", type=int, default=20, help="net steps before counting")
-    parser.add_argument("--noise", type=float, default=0.02, help="sensor/motor noise (0.02)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the pruning trials")
+    add_trial_options(parser, scenarios=["flat"], trials=("--trials", 1), steps=200)
     parser.add_argument(
         "--evaluations", type=int, default=100, help="nets to evaluate at most (100)"
     )
@@ -56,8 +32,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--no-bulk", action="store_true", help="only single removals (no weakest-half tries)"
     )
-    parser.add_argument("--jobs", type=int, default=1, help="parallel workers")
-    parser.add_argument("--backend", choices=BACKENDS, default="loky")
     parser.add_argument("--out", metavar="FILE", help="pruned net (default NET-pruned.yaml)")
     parser.add_argument("--verbose", action="store_true", help="print every tried removal")
     parser.set_defaults(func=prune_command)
