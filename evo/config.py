@@ -17,7 +17,7 @@ from typing import Any
 from evo.schedule import Schedule, value_at
 
 WORLDS_WITHOUT_PHYSICS = ("none", "none:hexapod")
-REEVALUATE_CHOICES = ("always", "average", "never")
+REEVALUATE_CHOICES = ("always", "average", "never", "elite")
 
 
 def option(
@@ -133,9 +133,12 @@ class Population:
     """Elitism: the best this many individuals always survive."""
     reevaluate: str = option("always", choices=REEVALUATE_CHOICES)
     """Survivors are evaluated again every generation on new trials ('always', EvoSun),
-    the same with their fitness the mean over all their evaluations ('average'), or keep
-    the fitness of their first evaluation ('never': only new individuals cost trials).
-    Single-population runs only: a co-evolution evaluates every team afresh."""
+    the same with their fitness the mean over all their evaluations ('average'), keep
+    the fitness of their first evaluation ('never': only new individuals cost trials), or
+    keep it except for the ``keep_best`` elites, which are evaluated again each generation
+    they survive, their fitness the mean of all their evaluations ('elite': a lucky first
+    score does not keep a net the elite). Single-population runs only: a co-evolution
+    evaluates every team afresh."""
     min_size: int = option(5, min=1)
     """Lower bound on the population size; missing places go to the best."""
     max_size: int = option(100, min=1)

@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import replace
 from pathlib import Path
 
@@ -204,9 +204,11 @@ class Evolution:
         on_score: Callable[[Net, float], None] | None = None,
     ) -> tuple[Individual, PruneResult] | None:
         """Prune ``best`` (default: the population's best by fitness) on the trials of its
-        last evaluation: those of its birth generation with ``reevaluate: never``, else the
-        last generation's. Its raw fitness is the reference, except with 'average' (a mean
-        over several trials), where the reference is evaluated (one of ``evaluations``)."""
+        last evaluation: those of its birth generation with ``reevaluate: never`` (and with
+        'elite' for a net evaluated once), else the last generation's. Its raw fitness is
+        the reference, except where it is a mean over several evaluations ('average', and
+        'elite' for a net evaluated more than once): then the reference is evaluated on
+        those trials (one of ``evaluations``)."""
         state = self.state
         if best is None:
             alive = [ind for ind in state.population if not ind.failed]
@@ -214,8 +216,9 @@ class Evolution:
                 return None
             best = max(alive, key=lambda ind: ind.fitness)
         mode = config.population.reevaluate
-        generation = best.born if mode == "never" else state.generation
-        reference = None if mode == "average" else best.raw_fitness
+        once = mode == "never" or (mode == "elite" and best.evaluations == 1)
+        generation = best.born if once else state.generation
+        reference = None if mode == "average" or not once and mode == "elite" else best.raw_fitness
         score = config_scorer(self.evaluator, config, generation, best.id, on_score)
         pruned = prune_net(
             best.net,
@@ -233,10 +236,10 @@ class Evolution:
     ) -> tuple[list[Individual], int]:
         """The population with this generation's fitness, and the number of trials run.
 
-        Who is evaluated follows ``population.reevaluate`` (see :func:`needs_trials`); an
+        Who is evaluated follows ``population.reevaluate`` (see :func:`due_for_trials`); an
         individual that is not keeps its raw fitness, charged this generation's costs."""
         mode = config.population.reevaluate
-        due = [ind for ind in population if needs_trials(ind, mode)]
+        due = due_for_trials(population, config)
         jobs = generation_jobs(due, config, generation)
         reports: dict[int, list[TrialReport]] = {ind.id: [] for ind in due}
         best = -math.inf
@@ -276,7 +279,7 @@ class Evolution:
                     )
                 )
                 continue
-            if mode == "average" and ind.evaluations > 0:
+            if mode in ("average", "elite") and ind.evaluations > 0:
                 raw, terms = running_mean(ind, raw, terms)
             evaluated.append(
                 replace(
@@ -422,10 +425,34 @@ class Evolution:
 
 
 def needs_trials(ind: Individual, mode: str) -> bool:
-    """Whether ``ind`` is evaluated this generation under ``population.reevaluate`` ``mode``:
-    always, except that with 'never' an individual evaluated before (and not failed)
-    keeps its fitness."""
-    return mode != "never" or ind.evaluations == 0 or ind.failed
+    """Whether ``ind`` is evaluated this generation under ``population.reevaluate`` ``mode``
+    regardless of its rank: always, except that with 'never' and 'elite' an individual
+    evaluated before (and not failed) keeps its fitness (see :func:`due_for_trials` for
+    the elites of 'elite')."""
+    return mode not in ("never", "elite") or ind.evaluations == 0 or ind.failed
+
+
+def elites(population: Sequence[Individual], keep_best: int) -> set[int]:
+    """Ids of the ``keep_best`` survivors with the highest fitness (ties: first in order).
+
+    Called before a generation's evaluation, these are the elites the last selection kept
+    (``keep_best`` of :func:`evo.selection.select`: they always survive, and no other
+    survivor has a higher fitness)."""
+    veterans = [
+        (k, ind)
+        for k, ind in enumerate(population)
+        if ind.evaluations > 0 and not ind.failed and math.isfinite(ind.fitness)
+    ]
+    veterans.sort(key=lambda pair: (-pair[1].fitness, pair[0]))
+    return {ind.id for _, ind in veterans[:keep_best]}
+
+
+def due_for_trials(population: Sequence[Individual], config: RunConfig) -> list[Individual]:
+    """The individuals of ``population`` (in its order) evaluated this generation under
+    ``population.reevaluate``: :func:`needs_trials`, plus the elites with 'elite'."""
+    mode = config.population.reevaluate
+    chosen = elites(population, config.population.keep_best) if mode == "elite" else set()
+    return [ind for ind in population if needs_trials(ind, mode) or ind.id in chosen]
 
 
 def running_mean(

@@ -43,6 +43,7 @@ BUDGET = 61
 ENS3_VARIANTS = [
     Ens3Method(Ens3Settings(reevaluate="never"), name="ens3-never"),
     Ens3Method(Ens3Settings(reevaluate="average", seed_net="direct"), name="ens3-average-direct"),
+    Ens3Method(Ens3Settings(reevaluate="elite", prune_share=0.2), name="ens3-elite-prune"),
     Ens3Method(Ens3Settings(cost_synapse=0.01, cost_start=0.5), name="ens3-late-cost"),
     Ens3Method(Ens3Settings(cost_neuron=0.02, cost_plateau=2), name="ens3-plateau-cost"),
 ]

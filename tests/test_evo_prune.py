@@ -183,6 +183,29 @@ def test_the_run_loop_prunes_its_best_net_into_best_pruned_yaml(tmp_path):
     ).read_text()
 
 
+@pytest.mark.parametrize(("seed", "evaluations"), [(1, 3), (2, 1)])
+def test_the_run_loop_prunes_on_the_right_trials_with_reevaluate_elite(tmp_path, seed, evaluations):
+    path = tmp_path / "run.yaml"
+    text = RUN.replace("reevaluate: never", "keep_best: 2, reevaluate: elite")
+    path.write_text(text.replace("seed: 2", f"seed: {seed}"))
+    state = evolve(path, tmp_path / "a", jobs=1)
+    pruned = loads_net((tmp_path / "a" / "best-pruned.yaml").read_text())
+    winner = next(i for i in state.population if i.id == pruned.meta["individual"])
+    assert winner.evaluations == evaluations  # seed 1: a re-tested elite; 2: a newborn
+    # a net evaluated once is pruned on its birth trials, a re-tested elite on the last
+    # generation's (its mean is no one trial set's score, so the reference is evaluated)
+    generation = winner.born if winner.evaluations == 1 else state.generation
+    with Evaluator(1) as evaluator:
+        from evo.prune import config_scorer
+
+        score = config_scorer(evaluator, state.config, generation, winner.id)
+        assert score(replace(pruned, meta={})) == pruned.meta["fitness"]
+        if winner.evaluations > 1:
+            assert score(winner.net) == pruned.meta["unpruned_fitness"]
+        else:
+            assert winner.raw_fitness == pruned.meta["unpruned_fitness"]
+
+
 def test_prune_config_is_validated_with_the_key_named():
     config = parse_config_text("prune: {evaluations: 10, tolerance: 0.1, bulk: false}")
     assert config.prune.evaluations == 10 and not config.prune.bulk

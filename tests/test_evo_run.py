@@ -147,6 +147,114 @@ def test_reevaluate_average_resumes_to_the_same_result(tmp_path):
     assert_same_run(tmp_path / "full", tmp_path / "part")
 
 
+class ScriptedEvaluator:
+    """A stand-in for :class:`evo.evaluate.Evaluator`: every trial of individual i reports
+    ``scores[i]`` for each weighted term (so its raw fitness is ``scores[i]`` times the sum
+    of the weights); the ids it was asked about are kept."""
+
+    def __init__(self, scores, weights):
+        self.scores, self.weights, self.asked = scores, weights, []
+        self.log = None
+
+    def run(self, jobs):
+        total = sum(self.weights.values())
+        for job in jobs:
+            self.asked.append(job.individual)
+            value = self.scores[job.individual] / total
+            yield TrialReport(
+                job.individual, job.scenario, job.trial, dict.fromkeys(self.weights, value)
+            )
+
+
+def scripted_generation(tmp_path, mode):
+    """One evaluation of a hand-made population with keep_best 1 under ``mode``: a lucky
+    elite (first score 0.9, now 0.0), a runner-up kept at 0.5, and a newborn (0.3)."""
+    from dataclasses import replace
+
+    from evo.population import Individual
+    from evo.run import Evolution, weights_of
+
+    overrides = {"population": {"size": 16, "keep_best": 1, "reevaluate": mode}}
+    state = evolve(config(tmp_path, generations=1), tmp_path / mode, overrides=overrides)
+    cfg = state.config
+    weights = weights_of(cfg)
+    net = state.population[0].net
+    lucky = Individual(id=1, net=net, parent=None, born=0, evaluations=1)
+    lucky = replace(lucky, fitness=0.9, raw_fitness=0.9)
+    runner = replace(lucky, id=2, fitness=0.5, raw_fitness=0.5)
+    newborn = Individual(id=3, net=net, parent=1, born=1)
+    fake = ScriptedEvaluator({1: 0.0, 2: 0.7, 3: 0.3}, weights)
+    engine = Evolution.__new__(Evolution)
+    engine.evaluator, engine.progress = fake, False
+    evaluated, trials = engine.evaluate([lucky, runner, newborn], cfg, 1)
+    return {ind.id: ind for ind in evaluated}, trials, fake.asked, cfg
+
+
+def test_reevaluate_elite_retests_only_the_elite_and_a_lucky_one_loses_its_place(tmp_path):
+    from evo.run import elites
+
+    per_individual = 2 * 2  # scenarios x trials
+    got, trials, asked, cfg = scripted_generation(tmp_path, "elite")
+    assert sorted(set(asked)) == [1, 3] and trials == 2 * per_individual
+    assert got[1].raw_fitness == pytest.approx(0.45) and got[1].evaluations == 2
+    assert got[2].raw_fitness == 0.5 and got[2].evaluations == 1  # not re-tested
+    assert got[3].raw_fitness == pytest.approx(0.3) and got[3].evaluations == 1
+    assert elites(list(got.values()), 1) == {2}  # the runner-up is the elite now
+    # with 'never' the lucky first score stays and keeps its place
+    got, trials, asked, _ = scripted_generation(tmp_path, "never")
+    assert sorted(set(asked)) == [3] and trials == per_individual
+    assert got[1].raw_fitness == 0.9
+    assert elites(list(got.values()), 1) == {1}
+
+
+def test_elites_are_the_best_evaluated_survivors_ties_first_in_order():
+    from dataclasses import replace
+
+    from evo.population import Individual
+    from evo.run import elites
+
+    net = seed_net("empty")
+    base = Individual(id=0, net=net, parent=None, born=0, evaluations=1)
+    population = [
+        replace(base, id=1, fitness=0.4),
+        replace(base, id=2, fitness=0.7),
+        replace(base, id=3, fitness=0.4),
+        replace(base, id=4, fitness=float("nan"), error="boom"),
+        Individual(id=5, net=net, parent=1, born=1),  # new: not an elite, evaluated anyway
+    ]
+    assert elites(population, 2) == {2, 1}
+    assert elites(population, 0) == set()
+    assert elites(population, 9) == {1, 2, 3}
+
+
+def test_reevaluate_elite_run_charges_newborns_and_elites_only(tmp_path):
+    elite = {"population": {"size": 16, "keep_best": 2, "reevaluate": "elite"}}
+    state = evolve(config(tmp_path, generations=5), tmp_path / "run", overrides=elite)
+    rows = log_without_seconds(tmp_path / "run")
+    per_individual = 2 * 2
+    lineage = (tmp_path / "run" / "lineage.csv").read_text().splitlines()[1:]
+    born = [int(line.split(",")[2]) for line in lineage]
+    assert int(rows[0]["evaluations"]) == born.count(0) * per_individual
+    for row in rows[1:]:
+        g = int(row["generation"])
+        assert int(row["evaluations"]) == (born.count(g) + 2) * per_individual
+    veteran = max(state.population, key=lambda ind: ind.evaluations)
+    assert veteran.evaluations > 1
+    assert any(ind.evaluations == 1 and ind.born < state.generation for ind in state.population)
+
+
+def test_reevaluate_elite_is_the_same_for_one_and_two_workers_and_resumes(tmp_path):
+    elite = {"population": {"size": 16, "keep_best": 2, "reevaluate": "elite"}}
+    evolve(config(tmp_path, generations=4), tmp_path / "one", jobs=1, overrides=elite)
+    evolve(config(tmp_path, generations=4), tmp_path / "two", jobs=2, overrides=elite)
+    assert_same_run(tmp_path / "one", tmp_path / "two")
+    evolve(
+        config(tmp_path, generations=4), tmp_path / "part", overrides={**elite, "generations": 2}
+    )
+    resume(tmp_path / "part", generations=4)
+    assert_same_run(tmp_path / "one", tmp_path / "part")
+
+
 def test_same_seed_same_run_and_other_seed_other_run(tmp_path):
     a = evolve(config(tmp_path), tmp_path / "a")
     b = evolve(config(tmp_path), tmp_path / "b")

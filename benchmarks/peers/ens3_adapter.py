@@ -44,7 +44,7 @@ from evo.config import (
 from evo.evaluate import TrialReport
 from evo.population import Individual, variation_rng
 from evo.prune import PruneResult, config_scorer, max_evaluations, prune_net
-from evo.run import Evolution, needs_trials, start_run
+from evo.run import Evolution, due_for_trials, start_run
 from evo.setup import Prepared, check_semantics
 from evo.tasks import interface_of, interface_world
 from evo.variation import vary
@@ -98,9 +98,10 @@ class Ens3Settings:
     this many generations (whichever of this and ``cost_start`` comes first)."""
     reevaluate: str = "never"
     """``population.reevaluate``: survivors re-evaluated every generation ('always',
-    EvoSun), re-evaluated and averaged ('average'), or never ('never': each net costs
+    EvoSun), re-evaluated and averaged ('average'), never ('never': each net costs
     its trials once, so the budget buys about twice as many new nets; best on the tuning
-    seeds). Every trial counts against the budget either way."""
+    seeds), or only the ``keep_best`` elites, averaged ('elite'). Every trial counts
+    against the budget either way."""
     prune_share: float = 0.0
     """Most of the budget kept back for pruning the best net at the end (0: no pruning):
     evolution stops when what is left is what pruning the best net so far can need at
@@ -239,7 +240,7 @@ class BudgetedEvolution(Evolution):
     def evaluate(
         self, population: list[Individual], config: RunConfig, generation: int
     ) -> tuple[list[Individual], int]:
-        due = [ind.id for ind in population if needs_trials(ind, config.population.reevaluate)]
+        due = [ind.id for ind in due_for_trials(population, config)]
         fits = self.scorer.budget.nets_that_fit(len(due), self.task)
         if fits < len(due):  # the last generation: only those that still fit are evaluated
             dropped = set(due[fits:])
