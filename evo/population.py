@@ -38,11 +38,13 @@ class Individual:
     evaluation or if it failed)."""
     raw_fitness: float = math.nan
     """The weighted fitness terms without size costs; with ``population.reevaluate``
-    'average' the mean over all ``evaluations`` of this individual."""
+    'average' (and 'elite', for a re-tested elite) the mean over all ``evaluations`` of
+    this individual."""
     evaluations: int = 0
     """How many times the individual has been evaluated (``raw_fitness`` covers them)."""
     terms: dict[str, float] = field(default_factory=dict)
-    """Mean fitness terms of the latest evaluation (of all of them with 'average')."""
+    """Mean fitness terms of the latest evaluation (of all of them with 'average' and
+    'elite')."""
     error: str | None = None
     """Why the latest evaluation failed, if it did."""
 
