@@ -218,7 +218,8 @@ class Evolution:
         mode = config.population.reevaluate
         once = mode == "never" or (mode == "elite" and best.evaluations == 1)
         generation = best.born if once else state.generation
-        reference = None if mode == "average" or not once and mode == "elite" else best.raw_fitness
+        # a single evaluation's score is the reference; a mean over several is no trial set's
+        reference = best.raw_fitness if mode == "always" or once else None
         score = config_scorer(self.evaluator, config, generation, best.id, on_score)
         pruned = prune_net(
             best.net,
