@@ -46,6 +46,10 @@ ENS3_VARIANTS = [
     Ens3Method(Ens3Settings(reevaluate="elite", prune_share=0.2), name="ens3-elite-prune"),
     Ens3Method(Ens3Settings(cost_synapse=0.01, cost_start=0.5), name="ens3-late-cost"),
     Ens3Method(Ens3Settings(cost_neuron=0.02, cost_plateau=2), name="ens3-plateau-cost"),
+    Ens3Method(
+        Ens3Settings(prune_share=0.2, parameter_phase=0.4, parameter_sigma=0.3),
+        name="ens3-parameter-phase-prune",
+    ),
 ]
 
 
@@ -259,3 +263,29 @@ def test_restart_replaces_a_stalled_population_and_keeps_the_best_seen() -> None
     assert plain[: fresh[0]] == restarted[: fresh[0]]
     assert runs[1].best_fitness == max(e.fitness for e in restarted)
     assert runs[1].trials_used == 200
+
+
+def test_parameter_phase_changes_weights_only_after_its_start() -> None:
+    """parameter_phase: the run is the plain one until the switch to the parameters-only
+    mode; after it no net of a new size appears (weights and biases vary only), and the
+    budget is used exactly."""
+    budget, phase = 200, 0.5
+    runs = {}
+    for share in (0.0, phase):
+        with Evaluator(1) as evaluator:
+            runs[share] = run_method(
+                Ens3Method(Ens3Settings(parameter_phase=share, parameter_sigma=0.3)),
+                TASK,
+                budget=budget,
+                seed=3,
+                evaluator=evaluator,
+            )
+    per_net = TASK.trials_per_net
+    start = int((1 - phase) * budget) // per_net  # nets evaluated before the switch
+    after = start + Ens3Settings().population_size  # a generation later: surely switched
+    plain, tuned = runs[0.0].evaluations, runs[phase].evaluations
+    assert plain[:start] == tuned[:start]
+    sizes = {(e.hidden, e.synapses) for e in tuned[:after]}
+    assert {(e.hidden, e.synapses) for e in tuned[after:]} <= sizes
+    assert {(e.hidden, e.synapses) for e in plain[after:]} - sizes, "the plain run grows on"
+    assert runs[phase].trials_used == budget == len(tuned) * per_net

@@ -6,9 +6,11 @@ more of a generation than still fits (the last generation may be cut short), han
 every evaluation to the benchmark's recorder (the engine's raw fitness, without size
 costs, like every other method's), switches the size costs on when
 ``cost_start`` / ``cost_plateau`` say so, restarts a stalled population
-(``restart_after``) and, with ``prune_share``, ends by pruning the best net seen
-(:mod:`evo.prune`) and reporting the pruned net. Whether survivors are evaluated again is the
-engine's ``population.reevaluate``; every trial run is charged to the budget.
+(``restart_after``), switches to the engine's parameters-only mode for the last
+``parameter_phase`` of the budget before pruning and, with ``prune_share``, ends by pruning
+the best net seen (:mod:`evo.prune`) and reporting the pruned net. Whether survivors are
+evaluated again is the engine's ``population.reevaluate``; every trial run is charged to the
+budget.
 
 Operator settings are configs/quickstart.yaml's except where a field says otherwise
 (tuned on seeds 101-110, not the table's; compare.md's notes list what was tried); for
@@ -121,6 +123,13 @@ class Ens3Settings:
     a fresh start population (the seed net and varied copies of it, as generation 0),
     as CMA-ES restarts itself. The best net seen stays the run's result (the recorder
     keeps it); the fresh nets cost their trials as any."""
+    parameter_phase: float = 0.0
+    """Share of the budget spent last on weights and biases only (0: off): once
+    1 - ``prune_share`` - ``parameter_phase`` of the budget is used, the run switches to the
+    engine's parameters-only mode (``mode: parameters``: no structural operators), EvoSun's
+    structure first, then parameter tuning. Pruning, if any, follows as usual."""
+    parameter_sigma: float = 0.0
+    """If > 0: the weight sigma of the parameter phase (0: ``weight_sigma`` unchanged)."""
     seed_net: str = "empty"
     """'empty' (the thesis' start: no synapses) or 'direct': as NEAT's full_direct
     start, generation 0 is ``population_size`` seed nets, each with every input wired to
@@ -203,6 +212,14 @@ def full_costs(settings: Ens3Settings) -> Cost:
     return Cost(neuron=settings.cost_neuron, synapse=settings.cost_synapse)
 
 
+def parameter_config(config: RunConfig, settings: Ens3Settings) -> RunConfig:
+    """``config`` in the engine's parameters-only mode (see ``parameter_phase``)."""
+    if settings.parameter_sigma > 0:
+        weight = replace(config.variation.weight, sigma=settings.parameter_sigma)
+        config = replace(config, variation=replace(config.variation, weight=weight))
+    return replace(config, mode="parameters")
+
+
 def delayed_costs(settings: Ens3Settings) -> bool:
     """Whether the run starts without its size costs (switched on later)."""
     costs = settings.cost_neuron > 0 or settings.cost_synapse > 0
@@ -226,6 +243,10 @@ class BudgetedEvolution(Evolution):
         self.settings = settings
         self.latest: dict[int, float] = {}
         self.costs_on = not delayed_costs(settings)
+        self.full_budget = self.scorer.budget.limit
+        """The whole budget (run() lowers ``budget.limit`` by pruning's reserve)."""
+        self.parameters_only = False
+        """Whether the parameter phase (``parameter_phase``) has begun."""
         self.plateau_best = -math.inf
         self.plateau_since = 0
         self.restart_best = -math.inf
@@ -316,6 +337,12 @@ class BudgetedEvolution(Evolution):
                 self.costs_on = True
                 self.state.config = replace(self.state.config, cost=full_costs(settings))
                 self.event(f"generation {generation}: size costs on")
+        if settings.parameter_phase > 0 and not self.parameters_only:
+            start = 1.0 - settings.prune_share - settings.parameter_phase
+            if self.scorer.budget.used >= start * self.full_budget:
+                self.parameters_only = True
+                self.state.config = parameter_config(self.state.config, settings)
+                self.event(f"generation {generation}: parameters only")
         if settings.restart_after > 0 and generation > 0:
             best = self.since_restart
             if best > self.restart_best:
