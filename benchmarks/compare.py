@@ -39,15 +39,16 @@ import numpy as np  # noqa: E402
 
 from benchmarks.peers.common import TASKS, Evaluation, RunResult  # noqa: E402
 
-METHODS = ("ens3", "ens3-cost", "ens3-prune", "neat", "cma")
+METHODS = ("ens3", "ens3-cost", "ens3-prune", "ens3-phase", "neat", "cma")
 """Every method the benchmark knows, in table order."""
 DEFAULT_METHODS = ("ens3", "neat", "cma")
-ENS3_VARIANTS = ("ens3", "ens3-cost", "ens3-prune")
+ENS3_VARIANTS = ("ens3", "ens3-cost", "ens3-prune", "ens3-phase")
 PEERS = ("neat", "cma")
 COLORS = {
     "ens3": "tab:red",
     "ens3-cost": "tab:orange",
     "ens3-prune": "tab:purple",
+    "ens3-phase": "tab:brown",
     "neat": "tab:blue",
     "cma": "tab:green",
 }
@@ -57,6 +58,10 @@ fitness) and sparser, fewer inserted neurons (the best of the tuning runs, see c
 ENS3_PRUNE = {"prune_share": 0.1, "prune_tolerance": 0.04}
 """ens3-prune: ENS3 (the ens3 settings) that keeps back at most this share of its budget for
 greedily pruning its best net (``evo.prune``); it reports the pruned net with its own fitness."""
+ENS3_PHASE = {**ENS3_PRUNE, "parameter_phase": 0.3, "parameter_sigma": 0.3}
+"""ens3-phase: ens3-prune whose last 30 % of the evolution budget before pruning varies
+weights and biases only, with weight sigma 0.3 (structure first, then parameters, as in
+EvoSun; the best of the session-4c tuning runs, T3s, on seeds 101-110)."""
 PEER_PACKAGES = {"neat": "neat-python", "cma": "cma"}
 """Import name -> distribution name of the optional peers."""
 NOTES_MARKER = "<!-- notes: text below this line is kept when the table is regenerated -->"
@@ -104,7 +109,11 @@ def make_method(name: str, args: argparse.Namespace, population: int | None) -> 
     if name in ENS3_VARIANTS:
         from benchmarks.peers.ens3_adapter import Ens3Method, Ens3Settings
 
-        options: dict[str, Any] = {"ens3-cost": ENS3_COST, "ens3-prune": ENS3_PRUNE}.get(name, {})
+        options: dict[str, Any] = {
+            "ens3-cost": ENS3_COST,
+            "ens3-prune": ENS3_PRUNE,
+            "ens3-phase": ENS3_PHASE,
+        }.get(name, {})
         options = dict(options)
         if population is not None:
             options["population_size"] = population
