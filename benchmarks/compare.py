@@ -388,11 +388,13 @@ def write_report(
 
 
 def report_budgets(results: list[RunResult], budgets: dict[str, int]) -> dict[str, int]:
-    """The tasks and budgets to report: this command's, then earlier runs' (with --resume)."""
+    """The tasks and budgets to report: this command's and earlier runs' (with --resume),
+    in the order of ``TASKS`` (the same table order whichever task a run added)."""
     merged = dict(budgets)
     for result in results:
         merged.setdefault(result.task, result.budget)
-    return merged
+    order = list(TASKS)
+    return dict(sorted(merged.items(), key=lambda item: order.index(item[0])))
 
 
 def progress_line(result: RunResult, seconds: float) -> str:
