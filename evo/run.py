@@ -196,40 +196,55 @@ class Evolution:
         self.event(f"best-pruned.yaml: individual {best.id} {pruned.summary()}")
         return pruned
 
-    def prune(
-        self,
-        evaluations: int,
-        config: RunConfig,
-        best: Individual | None = None,
-        on_score: Callable[[Net, float], None] | None = None,
-    ) -> tuple[Individual, PruneResult] | None:
-        """Prune ``best`` (default: the population's best by fitness) on the trials of its
-        last evaluation: those of its birth generation with ``reevaluate: never`` (and with
+    def prune(self, evaluations: int, config: RunConfig) -> tuple[Individual, PruneResult] | None:
+        """Prune the population's best net (by fitness) on the trials of its last
+        evaluation: those of its birth generation with ``reevaluate: never`` (and with
         'elite' for a net evaluated once), else the last generation's. Its raw fitness is
         the reference, except where it is a mean over several evaluations ('average', and
         'elite' for a net evaluated more than once): then the reference is evaluated on
         those trials (one of ``evaluations``)."""
         state = self.state
-        if best is None:
-            alive = [ind for ind in state.population if not ind.failed]
-            if not alive:
-                return None
-            best = max(alive, key=lambda ind: ind.fitness)
+        alive = [ind for ind in state.population if not ind.failed]
+        if not alive:
+            return None
+        best = max(alive, key=lambda ind: ind.fitness)
         mode = config.population.reevaluate
         once = mode == "never" or (mode == "elite" and best.evaluations == 1)
         generation = best.born if once else state.generation
         # a single evaluation's score is the reference; a mean over several is no trial set's
         reference = best.raw_fitness if mode == "always" or once else None
-        score = config_scorer(self.evaluator, config, generation, best.id, on_score)
-        pruned = prune_net(
-            best.net,
-            score,
-            evaluations=evaluations,
+        pruned = self.prune_on(
+            best,
+            generation,
+            reference,
+            evaluations,
             tolerance=config.prune.tolerance,
             bulk=config.prune.bulk,
-            reference=reference,
         )
         return best, pruned
+
+    def prune_on(
+        self,
+        ind: Individual,
+        generation: int,
+        reference: float | None,
+        evaluations: int,
+        *,
+        tolerance: float,
+        bulk: bool,
+        on_score: Callable[[Net, float], None] | None = None,
+    ) -> PruneResult:
+        """Prune ``ind``'s net on the trials of its evaluation in ``generation`` (the run
+        config's world, scenarios and weights); ``reference``: its score there, if known."""
+        score = config_scorer(self.evaluator, self.state.config, generation, ind.id, on_score)
+        return prune_net(
+            ind.net,
+            score,
+            evaluations=evaluations,
+            tolerance=tolerance,
+            bulk=bulk,
+            reference=reference,
+        )
 
     # ---- evaluation -------------------------------------------------------------------
     def evaluate(

@@ -45,7 +45,7 @@ from evo.config import (
 )
 from evo.evaluate import TrialReport
 from evo.population import Individual, variation_rng
-from evo.prune import PruneResult, config_scorer, max_evaluations, prune_net
+from evo.prune import PruneResult, max_evaluations
 from evo.run import Evolution, due_for_trials, start_run
 from evo.setup import Prepared, check_semantics
 from evo.tasks import interface_of, interface_world
@@ -293,22 +293,17 @@ class BudgetedEvolution(Evolution):
             budget.used += task.trials_per_net
             recorder.add(budget.used, net, fitness)
 
-        config = self.state.config
-        score = config_scorer(self.evaluator, config, generation, individual.id, charge)
-        result = prune_net(
-            individual.net,
-            score,
-            evaluations=budget.nets_that_fit(budget.remaining, task),
+        result = self.prune_on(
+            individual,
+            generation,
+            self.recorded[(generation, individual.id)],
+            budget.nets_that_fit(budget.remaining, task),
             tolerance=self.settings.prune_tolerance,
             bulk=self.settings.prune_bulk,
-            reference=self.latest_raw(individual, generation),
+            on_score=charge,
         )
         recorder.settle(result.net, result.fitness)
         return result
-
-    def latest_raw(self, individual: Individual, generation: int) -> float:
-        """The recorded raw fitness of ``individual``'s evaluation in ``generation``."""
-        return self.recorded[(generation, individual.id)]
 
     def _fitness(
         self,
