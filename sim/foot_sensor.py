@@ -136,7 +136,7 @@ class FootSensors:
     def read(self, frames: np.ndarray, out: np.ndarray, *, cast_all: bool = False) -> None:
         """Fill ``out`` with each foot's reading from the tibia link frames ``frames``: one
         row per foot, position (x, y, z) then orientation quaternion (x, y, z, w), as
-        ``getLinkStates`` gives them. A foot whose cap centre is more than the ray length
+        ``World.foot_frames`` holds them. A foot whose cap centre is more than the ray length
         above the terrain's top reads 0 without casting (what the rays would give).
         ``cast_all`` casts every ray of every foot (the reference the shortcuts must equal)."""
         if read_feet(frames, cast_all, out, *self.kernel_args):

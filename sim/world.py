@@ -47,6 +47,7 @@ from scenarios.model import FLAT, ResolvedScenario, Scenario
 from sim._pybullet import pybullet as p
 from sim.control import control_size, control_step, control_views, sensor_values, servo_targets
 from sim.foot_sensor import FootSensors
+from sim.kinematics import link_table
 from sim.loose_ground import add_loose_bed
 from sim.morphology import Morphology, load_morphology
 from sim.robot import (
@@ -58,7 +59,7 @@ from sim.robot import (
     foot_point,
     mid_posture,
 )
-from sim.state_read import FIXED_BASE, read_robot, state_size, state_views
+from sim.state_read import read_robot, state_size, state_views
 from sim.terrain import Terrain, build_terrain
 from sim.vaam import VaamLayer
 
@@ -219,8 +220,8 @@ class World:
         """joint_state: rows joint_angles, joint_velocities, joint_torques (filled in one
         call per step and logged as one row by the executor). foot_forces: the sum of the
         contact normal forces on each foot (N). foot_frames: the tibia link frame of each
-        foot, position (x, y, z) then orientation quaternion (x, y, z, w), as
-        ``getLinkStates`` gives them."""
+        foot, position (x, y, z) then orientation quaternion (x, y, z, w), computed from
+        the joint positions just read (``sim.kinematics``)."""
         self.joint_angles, self.joint_velocities, self.joint_torques = self.joint_state
         self.body_orientation[3] = 1.0
         self.foot_contacts = np.zeros(len(legs), dtype=bool)
@@ -417,7 +418,9 @@ class World:
         body = robot.body_id
         self._query_contacts = partial(p.getContactPoints, bodyA=body, physicsClientId=c)
         self._query_joints = partial(p.getJointStates, body, self._state_joints, physicsClientId=c)
-        self._query_links = partial(p.getLinkStates, body, robot.feet, physicsClientId=c)
+        self._links = link_table(c, body, self._state_joints, robot.feet)
+        """The robot's kinematic rows (:func:`sim.kinematics.link_table`): the foot
+        frames are computed, not read."""
         self._query_base = self._base_query()
         self._servo_call = partial(
             p.setJointMotorControlArray,
@@ -581,23 +584,20 @@ class World:
         # every query first (pybullet's code stays warm), then their answers unpacked
         found = self._query_contacts()
         joints = self._query_joints()
-        links = self._query_links()
         base = self._query_base()
         touching, forces = self._per_foot(found)
         angles, velocities, _, torques = zip(*joints, strict=True)
-        _, _, _, _, places, turns = zip(*links, strict=True)
         if read_robot(
             base,
             angles,
             velocities,
             torques,
-            places,
-            turns,
             touching,
             forces,
             self._sliders,
             self.state,
             self.foot_contacts,
+            self._links,
             *self.feet_sensors.kernel_args,
         ):
             self.feet_sensors.cast_marked(self.foot_readings)
@@ -677,7 +677,12 @@ class RailWorld(World):
         self._state_joints = list(robot.slider_joints) + list(robot.leg_joints)
 
     def _base_query(self) -> Callable[[], tuple]:
-        return _fixed_base  # the body's x and z are the first two joint states
+        # the base stays put (the body's x and z are the first two joint states): its pose,
+        # which the foot frames start from, is read once
+        robot = self.robot
+        assert robot is not None
+        pose = p.getBasePositionAndOrientation(robot.body_id, physicsClientId=self.client)
+        return lambda: pose
 
 
 class HexapodWorld(World):
@@ -704,11 +709,6 @@ class HexapodWorld(World):
         robot = self.robot
         assert robot is not None
         return partial(p.getBasePositionAndOrientation, robot.body_id, physicsClientId=self.client)
-
-
-def _fixed_base() -> tuple:
-    """The rail's base pose (:data:`~sim.state_read.FIXED_BASE`)."""
-    return FIXED_BASE
 
 
 WORLD_KINDS = ("rail", "hexapod")
