@@ -12,8 +12,9 @@ For each world:
 (c) the reproducible reset (robot rebuild) as a share of one trial;
 (d) the floor: the same trial's servo targets replayed by a loop that makes only pybullet
     calls, timed like (b): first the calls a trial strictly needs (read the joints, send
-    the targets, step), then every query the executor makes (also the base pose, the foot
-    link frames and the contacts). No executor on pybullet can go below the second.
+    the targets, step), then every query the executor makes (also the base pose and the
+    contacts; the foot frames are computed, ``sim.kinematics``). No executor on pybullet
+    can go below the second.
 Medians of ``--rounds``; the overhead and us/update are medians of each round's own
 figures, with their range over the rounds beside them. ``--clock cpu`` times with this
 process's CPU time instead of the wall clock: on a shared machine the wall clock also
@@ -93,9 +94,9 @@ def trial_targets(world, net, net_steps: int) -> list[list[float]]:
 def floor(world, targets, every_query: bool, clock=time.perf_counter) -> tuple[float, float]:
     """(loop seconds, seconds inside stepSimulation) of a loop sending ``targets`` that makes
     only pybullet calls: joint states, servo targets, physics; with ``every_query`` also
-    the base pose, the foot link frames and the contacts, as the executor reads them."""
+    the base pose and the contacts, as the executor reads them."""
     world.reset()
-    c, body, feet = world.client, world.robot.body_id, world.robot.feet
+    c, body = world.client, world.robot.body_id
     joints, ids, forces = world._state_joints, world._joint_ids, world._forces
     gains, damping = world._position_gains, world._velocity_gains
     physics = 0.0
@@ -104,7 +105,6 @@ def floor(world, targets, every_query: bool, clock=time.perf_counter) -> tuple[f
         p.getJointStates(body, joints, physicsClientId=c)
         if every_query:
             p.getBasePositionAndOrientation(body, physicsClientId=c)
-            p.getLinkStates(body, feet, physicsClientId=c)
             p.getContactPoints(bodyA=body, physicsClientId=c)
         p.setJointMotorControlArray(
             body,
