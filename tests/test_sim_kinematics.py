@@ -1,5 +1,7 @@
 """The computed foot frames equal Bullet's own forward kinematics of the same state."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -7,7 +9,7 @@ from nets import load_net, seed_net
 from sim import make_world, run_trial
 from sim._pybullet import pybullet as p
 
-NETS = "configs/nets"
+NETS = Path(__file__).resolve().parent.parent / "configs" / "nets"
 
 
 def bullet_foot_frames(world) -> np.ndarray:
