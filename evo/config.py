@@ -4,7 +4,7 @@ These classes are the single table of options: :mod:`evo.options` reads their fi
 defaults, metadata and docstrings to validate YAML files (:mod:`evo.configfile`), to
 print ``ens3 evolve --describe-config`` and to check the README's config reference.
 
-Numeric keys marked schedulable may hold a :class:`~evo.schedule.Schedule` until
+Numeric and choice keys marked schedulable may hold a :class:`~evo.schedule.Schedule` until
 :meth:`RunConfig.at` resolves them for one generation. Keys marked ``live`` may be
 changed during a run through ``control.yaml``.
 """
@@ -209,7 +209,9 @@ class Coevolution:
     coupling: tuple[SeedRef, ...] = option((), live=False)
     """Seed nets of the coupling population: seed:coupling-none, seed:coupling-ipsilateral or a
     coupling net file."""
-    coupling_mode: str = option("ipsilateral", choices=COUPLING_MODES, live=False)
+    coupling_mode: str = option(
+        "ipsilateral", choices=COUPLING_MODES, live=False, schedulable=False
+    )
     """Which legs the coupling may join: 'ipsilateral' neighbours only, or 'any' two legs."""
     partners: str = option("best", choices=PARTNER_CHOICES)
     """Team-mates of each member: the 'best' of each other population (last generation's),

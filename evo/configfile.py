@@ -7,6 +7,7 @@ problem is an :class:`~nets.errors.InputError` naming the file, line and dotted 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import fields, is_dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -140,14 +141,10 @@ def convert(value: Any, annotation: Any, meta: Any, *, base_dir: Path | None = N
             raise InputError(f"expected true or false, got {_show(value)}")
         return value
     if annotation is str:
-        if not isinstance(value, str):
-            raise InputError(f"expected text, got {_show(value)}")
-        choices = meta.get("choices")
-        if choices and value not in choices:
-            raise InputError(
-                f"expected one of {', '.join(choices)}, got {value!r}{suggest(value, choices)}"
-            )
-        return value
+        if meta.get("choices") and meta.get("schedulable", True):
+            if isinstance(value, (dict, list)):
+                return _schedule(value, lambda v: _text(v, meta))
+        return _text(value, meta)
     if annotation == int | None:
         return None if value is None else _number(value, int, meta, schedulable=False)
     if annotation in (int, float):
@@ -158,9 +155,21 @@ def convert(value: Any, annotation: Any, meta: Any, *, base_dir: Path | None = N
 SeedsType = tuple[SeedRef, ...]
 
 
+def _text(value: Any, meta: Any) -> str:
+    if not isinstance(value, str):
+        extra = " or a schedule {generation: value}" if meta.get("choices") else ""
+        raise InputError(f"expected text{extra}, got {_show(value)}")
+    choices = meta.get("choices")
+    if choices and value not in choices:
+        raise InputError(
+            f"expected one of {', '.join(choices)}, got {value!r}{suggest(value, choices)}"
+        )
+    return value
+
+
 def _number(value: Any, kind: type, meta: Any, *, schedulable: bool) -> Any:
     if schedulable and isinstance(value, (dict, list)):
-        return _schedule(value, kind, meta)
+        return _schedule(value, lambda v: _number(v, kind, meta, schedulable=False))
     noun = "an integer" if kind is int else "a number"
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         extra = " or a schedule {generation: value}" if schedulable else ""
@@ -175,7 +184,8 @@ def _number(value: Any, kind: type, meta: Any, *, schedulable: bool) -> Any:
     return value
 
 
-def _schedule(value: Any, kind: type, meta: Any) -> Schedule:
+def _schedule(value: Any, convert: Callable[[Any], Any]) -> Schedule:
+    """A schedule whose values each pass ``convert`` (the key's own check)."""
     pairs = list(value.items()) if isinstance(value, dict) else value
     points = []
     for pair in pairs:
@@ -183,10 +193,10 @@ def _schedule(value: Any, kind: type, meta: Any) -> Schedule:
             pair = tuple(pair)
         if not (isinstance(pair, tuple) and len(pair) == 2):
             raise InputError(f"schedule entries must be [generation, value], got {_show(pair)}")
-        generation, number = pair
+        generation, item = pair
         if isinstance(generation, bool) or not isinstance(generation, int) or generation < 0:
             raise InputError(f"schedule generations must be integers >= 0, got {generation!r}")
-        points.append((generation, _number(number, kind, meta, schedulable=False)))
+        points.append((generation, convert(item)))
     if not points:
         raise InputError("a schedule needs at least one {generation: value} entry")
     return Schedule(tuple(points))

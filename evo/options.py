@@ -105,7 +105,8 @@ def iter_options(cls: type = RunConfig, prefix: str = "") -> list[Option]:
                 default=default_of(f),
                 doc=docs.get(f.name, ""),
                 live=meta.get("live", True),
-                schedulable=meta.get("schedulable", True) and annotation in (int, float),
+                schedulable=meta.get("schedulable", True)
+                and (annotation in (int, float) or bool(meta.get("choices"))),
                 minimum=meta.get("min"),
                 maximum=meta.get("max"),
                 choices=meta.get("choices"),

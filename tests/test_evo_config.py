@@ -176,3 +176,12 @@ def test_amos_seed_config_is_valid_and_keeps_the_amos_interface():
     assert prepared.config.mode == "parameters"
     (seed_net,) = prepared.seeds
     assert (len(seed_net.inputs), len(seed_net.outputs)) == (25, 19)
+
+
+def test_choice_keys_may_be_schedules_and_each_value_is_checked():
+    config = parse_config_text("mode: {0: structure, 30: parameters}\npopulation: {selection: gap}")
+    assert config.at(29).mode == "structure" and config.at(30).mode == "parameters"
+    with pytest.raises(InputError, match="expected one of structure, parameters, got 'param'"):
+        parse_config_text("mode: {0: structure, 30: param}")
+    with pytest.raises(InputError, match="schedule"):
+        parse_config_text("mode: 3")

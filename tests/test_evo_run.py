@@ -498,3 +498,19 @@ def test_overwrite_replaces_an_earlier_run_but_never_other_directories(tmp_path)
     with pytest.raises(InputError, match="already exists"):
         evolve(config(tmp_path, generations=1), other, overwrite=True)
     assert (other / "notes.txt").exists()
+
+
+def test_mode_schedule_freezes_the_structure_from_its_generation_on(tmp_path):
+    """``mode: {0: structure, 4: parameters}``: children born before generation 4 change
+    size, those born from 4 on keep their parent's hidden neurons and synapses exactly."""
+    import csv
+
+    extra = "mode: {0: structure, 4: parameters}\n"
+    out = tmp_path / "run"
+    evolve(config(tmp_path, generations=9, extra=extra), out)
+    rows = list(csv.DictReader((out / "lineage.csv").open()))
+    size = {r["id"]: (r["hidden"], r["synapses"]) for r in rows}
+    born = [(int(r["born"]), size[r["id"]] != size[r["parent"]]) for r in rows if r["parent"]]
+    assert any(changed for generation, changed in born if generation < 4)
+    late = [changed for generation, changed in born if generation >= 4]
+    assert late and not any(late)
