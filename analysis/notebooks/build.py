@@ -215,11 +215,11 @@ STIMULATION = [
 # Lesion and stimulation study of a walking leg
 
 The thesis analysed evolved leg controllers by removing synapses (lesion) and by setting
-neuron activities during a trial (stimulation). The repository ships no evolved net, so
-this notebook studies the shipped `stick-insect` seed, a designed swing/stance
-controller for one leg on the rail (`rail:hind`, flat ground): a bistable state neuron
-(12, `swing-state`) switched by the TC angle and by foot contact. Every trial uses the
-same world, scenario and seed, so differences come from the manipulation alone.
+neuron activities during a trial (stimulation). This notebook studies the shipped
+`stick-insect` seed, a designed (not evolved) swing/stance controller for one leg on the
+rail (`rail:hind`, flat ground): a bistable state neuron (12, `swing-state`) switched by
+the TC angle and by foot contact. Every trial uses the same world, scenario and seed,
+so differences come from the manipulation alone.
 """),
     code(r"""
 from IPython.display import Image, display
@@ -260,12 +260,14 @@ ax.grid(alpha=0.3, axis="x")
 show(figure)
 """),
     md(r"""
-The leg cannot walk without the state neuron's self-excitation (12 → 12: it slides
-back), without the foot sensor's path to the state neuron (4 → 11 → 12) or without the
-drives from the state neuron to the motors: each of these lesions takes away most of the
-forward distance. The TC angle's path to the state neuron (1 → 8 → 12) matters little
-on flat ground, where touchdown alone times the switch to stance. The copies of the CTr
-and FTi angles (2 → 9, 3 → 10) lead nowhere, so removing them changes nothing.
+The leg cannot walk without the foot sensor's path to the state neuron (4 → 11 → 12;
+without 11 → 12 it slides back) or without the state neuron's drives to the CTr and FTi
+motors (12 → 14 → 6, 12 → 15 → 7): each of these lesions takes away most of the forward
+distance. Without the TC angle's path to the state neuron (1 → 8 → 12) the leg covers
+half the distance. The drive to the TC motor (12 → 13 → 5) and the state neuron's
+self-excitation (12 → 12) matter little in this trial (on other seeds the self-excitation's
+lesion costs up to two thirds: the small effects depend on the trial). The copies of the
+CTr and FTi angles (2 → 9, 3 → 10) lead nowhere, so removing them changes nothing.
 
 ## What clamping the foot sensor does
 
@@ -295,11 +297,11 @@ ax.legend(fontsize="small")
 show(figure)
 """),
     md(r"""
-Either way the swing/stance rhythm loses its sensory timing and the leg covers about
-half the ground. The state neuron is a hysteresis inside the controller; sweeping the TC
-angle input with the foot held (0: in the air, 0.5: contact) shows its switching points
-and how contact moves them from the anterior (-1) to the posterior (+1) end of the TC
-range (the figure shows the sweep with contact).
+Either way the swing/stance rhythm loses its sensory timing and the leg covers less
+than half the ground. The state neuron is a hysteresis inside the controller; sweeping
+the TC angle input with the foot held (0: in the air, 0.5: contact) shows its switching
+points and how contact moves them from the anterior (-1) to the posterior (+1) end of
+the TC range (the figure shows the sweep with contact).
 """),
     code(r"""
 for foot in (0.0, 0.5):
