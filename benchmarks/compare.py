@@ -39,16 +39,17 @@ import numpy as np  # noqa: E402
 
 from benchmarks.peers.common import TASKS, Evaluation, RunResult  # noqa: E402
 
-METHODS = ("ens3", "ens3-cost", "ens3-prune", "ens3-phase", "neat", "cma")
+METHODS = ("ens3", "ens3-cost", "ens3-prune", "ens3-phase", "ens3-cost-phase", "neat", "cma")
 """Every method the benchmark knows, in table order."""
 DEFAULT_METHODS = ("ens3", "neat", "cma")
-ENS3_VARIANTS = ("ens3", "ens3-cost", "ens3-prune", "ens3-phase")
+ENS3_VARIANTS = ("ens3", "ens3-cost", "ens3-prune", "ens3-phase", "ens3-cost-phase")
 PEERS = ("neat", "cma")
 COLORS = {
     "ens3": "tab:red",
     "ens3-cost": "tab:orange",
     "ens3-prune": "tab:purple",
     "ens3-phase": "tab:brown",
+    "ens3-cost-phase": "tab:pink",
     "neat": "tab:blue",
     "cma": "tab:green",
 }
@@ -62,6 +63,10 @@ ENS3_PHASE = {**ENS3_PRUNE, "parameter_phase": 0.3, "parameter_sigma": 0.3}
 """ens3-phase: ens3-prune whose last 30 % of the evolution budget before pruning varies
 weights and biases only, with weight sigma 0.3 (structure first, then parameters, as in
 EvoSun; the best of the session-4c tuning runs, T3s, on seeds 101-110)."""
+ENS3_COST_PHASE = {**ENS3_COST, **ENS3_PHASE}
+"""ens3-cost-phase: ens3-cost's size costs and sparser insertions with ens3-phase's
+parameter phase and pruning (the best of the session-5 tuning runs on seeds 101-110, with
+the foot sensor on the current frame: S5fk-phase-cost-small)."""
 PEER_PACKAGES = {"neat": "neat-python", "cma": "cma"}
 """Import name -> distribution name of the optional peers."""
 NOTES_MARKER = "<!-- notes: text below this line is kept when the table is regenerated -->"
@@ -113,6 +118,7 @@ def make_method(name: str, args: argparse.Namespace, population: int | None) -> 
             "ens3-cost": ENS3_COST,
             "ens3-prune": ENS3_PRUNE,
             "ens3-phase": ENS3_PHASE,
+            "ens3-cost-phase": ENS3_COST_PHASE,
         }.get(name, {})
         options = dict(options)
         if population is not None:
@@ -290,9 +296,10 @@ def markdown(
         "re-evaluates its elites every generation; ENS3's `reevaluate` setting below says "
         "whether it re-evaluates its survivors). Fitness values are medians "
         "[first quartile, third quartile] over seeds. *Best* is the best fitness any evaluated "
-        "net reached; *re-test* is that net's mean fitness on 3 held-out trial sets (the same "
-        "for every method, not counted in the budget) - the honest number, since *best* is a "
-        "maximum over noisy evaluations. Net size is that of the best net. ",
+        "net reached (for the variants that prune, `prune_share` > 0: the pruned net's own "
+        "fitness, which may be lower); *re-test* is that net's mean fitness on 3 held-out "
+        "trial sets (the same for every method, not counted in the budget) - the honest "
+        "number, since *best* is a maximum over noisy evaluations. Net size is that net's.",
         "",
         f"![best fitness against trials used]({plot})",
         "",

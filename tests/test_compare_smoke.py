@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import math
 import sys
 from dataclasses import replace
@@ -40,7 +41,12 @@ BUDGET = 61
 """Not a multiple of the task's 2 trials per net: the last trial must stay unused."""
 
 
+SHIPPED_VARIANTS = [
+    compare.make_method(name, argparse.Namespace(), None) for name in compare.ENS3_VARIANTS
+]
+"""The ENS3 variants of the table, with exactly the settings compare.py gives them."""
 ENS3_VARIANTS = [
+    *SHIPPED_VARIANTS,
     Ens3Method(Ens3Settings(reevaluate="never"), name="ens3-never"),
     Ens3Method(Ens3Settings(reevaluate="average", seed_net="direct"), name="ens3-average-direct"),
     Ens3Method(Ens3Settings(reevaluate="elite", prune_share=0.2), name="ens3-elite-prune"),
@@ -66,7 +72,15 @@ def test_adapter_respects_budget_and_scores_every_net_it_reports(method) -> None
         range(TASK.trials_per_net, result.trials_used + 1, TASK.trials_per_net)
     )
     assert all(math.isfinite(e.fitness) for e in result.evaluations)
-    assert result.best_fitness == max(e.fitness for e in result.evaluations)
+    if getattr(getattr(method, "options", None), "prune_share", 0) > 0:
+        # a pruning run reports its pruned net, which may score below the best seen
+        assert any(
+            (e.fitness, e.hidden, e.synapses)
+            == (result.best_fitness, result.hidden, result.synapses)
+            for e in result.evaluations
+        )
+    else:
+        assert result.best_fitness == max(e.fitness for e in result.evaluations)
     assert math.isfinite(result.retest_fitness)
 
 
