@@ -141,10 +141,10 @@ def convert(value: Any, annotation: Any, meta: Any, *, base_dir: Path | None = N
             raise InputError(f"expected true or false, got {_show(value)}")
         return value
     if annotation is str:
-        if meta.get("choices") and meta.get("schedulable", True):
-            if isinstance(value, (dict, list)):
-                return _schedule(value, lambda v: _text(v, meta))
-        return _text(value, meta)
+        schedulable = bool(meta.get("choices")) and meta.get("schedulable", True)
+        if schedulable and isinstance(value, (dict, list)):
+            return _schedule(value, lambda v: _text(v, meta, schedulable=False))
+        return _text(value, meta, schedulable=schedulable)
     if annotation == int | None:
         return None if value is None else _number(value, int, meta, schedulable=False)
     if annotation in (int, float):
@@ -155,9 +155,9 @@ def convert(value: Any, annotation: Any, meta: Any, *, base_dir: Path | None = N
 SeedsType = tuple[SeedRef, ...]
 
 
-def _text(value: Any, meta: Any) -> str:
+def _text(value: Any, meta: Any, *, schedulable: bool) -> str:
     if not isinstance(value, str):
-        extra = " or a schedule {generation: value}" if meta.get("choices") else ""
+        extra = " or a schedule {generation: value}" if schedulable else ""
         raise InputError(f"expected text{extra}, got {_show(value)}")
     choices = meta.get("choices")
     if choices and value not in choices:
@@ -184,8 +184,8 @@ def _number(value: Any, kind: type, meta: Any, *, schedulable: bool) -> Any:
     return value
 
 
-def _schedule(value: Any, convert: Callable[[Any], Any]) -> Schedule:
-    """A schedule whose values each pass ``convert`` (the key's own check)."""
+def _schedule(value: Any, check: Callable[[Any], Any]) -> Schedule:
+    """A schedule whose values each pass ``check`` (the key's own conversion)."""
     pairs = list(value.items()) if isinstance(value, dict) else value
     points = []
     for pair in pairs:
@@ -196,7 +196,7 @@ def _schedule(value: Any, convert: Callable[[Any], Any]) -> Schedule:
         generation, item = pair
         if isinstance(generation, bool) or not isinstance(generation, int) or generation < 0:
             raise InputError(f"schedule generations must be integers >= 0, got {generation!r}")
-        points.append((generation, convert(item)))
+        points.append((generation, check(item)))
     if not points:
         raise InputError("a schedule needs at least one {generation: value} entry")
     return Schedule(tuple(points))

@@ -185,3 +185,10 @@ def test_choice_keys_may_be_schedules_and_each_value_is_checked():
         parse_config_text("mode: {0: structure, 30: param}")
     with pytest.raises(InputError, match="schedule"):
         parse_config_text("mode: 3")
+
+
+def test_a_choice_key_that_takes_no_schedule_says_so():
+    text = "world: hexapod\ncoevolution: {coupling_mode: {0: any}}"
+    with pytest.raises(InputError) as err:
+        parse_config_text(text)
+    assert "expected text, got" in err.value.message and "schedule" not in err.value.message
