@@ -221,14 +221,12 @@ class Coevolution(Evolution):
                         replace(ind, fitness=math.nan, raw_fitness=math.nan, terms={}, error=reason)
                     )
                     continue
-                hidden, synapses = ind.net.size
-                cost = config.cost.neuron * hidden + config.cost.synapse * synapses
                 terms = {k: float(np.mean([team.terms[k] for team in done])) for k in done[0].terms}
                 raw = float(np.mean([team.fitness for team in done]))
                 credited.append(
                     replace(
                         ind,
-                        fitness=raw - cost,
+                        fitness=config.cost.charged(raw, ind.net.size),
                         raw_fitness=raw,
                         terms=terms,
                         error=None,

@@ -151,6 +151,17 @@ class Cost:
     """Fitness cost per hidden neuron (EvoSun's constructor default was 2.5)."""
     synapse: float = option(0.0, min=0)
     """Fitness cost per synapse (EvoSun's constructor default was 4.5)."""
+    relative: bool = option(False)
+    """Charge the costs as shares of the raw fitness's magnitude (0.01: a synapse must buy
+    1 % more fitness) instead of as fitness units: early, poor nets then grow almost freely
+    and the same costs mean the same on tasks whose fitness scales differ."""
+
+    def charged(self, raw: float, size: tuple[int, int]) -> float:
+        """The fitness selection sees: ``raw`` less the costs of a net of ``size``
+        (hidden neurons, synapses)."""
+        hidden, synapses = size
+        cost = self.neuron * hidden + self.synapse * synapses
+        return float(raw - (abs(raw) * cost if self.relative else cost))
 
 
 @dataclass(frozen=True, kw_only=True)

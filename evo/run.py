@@ -319,8 +319,7 @@ class Evolution:
     @staticmethod
     def charge(raw: float, ind: Individual, config: RunConfig) -> float:
         """The fitness selection sees: ``raw`` minus the individual's size costs."""
-        hidden, synapses = ind.net.size
-        return float(raw - config.cost.neuron * hidden - config.cost.synapse * synapses)
+        return config.cost.charged(raw, ind.net.size)
 
     def _bar(self, total: int, generation: int):  # noqa: ANN202 - tqdm or None
         if not self.progress:

@@ -13,6 +13,7 @@ from conftest import (
 )
 
 from evo.api import evolve, resume, run_status
+from evo.config import Cost
 from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, run_job
 from evo.store import RunStore
 from nets import loads_net, seed_net
@@ -94,6 +95,25 @@ def test_raw_fitness_is_fitness_before_size_costs(tmp_path):
         hidden, synapses = ind.net.size
         assert ind.raw_fitness - 0.03 * hidden - 0.01 * synapses == pytest.approx(ind.fitness)
         assert ind.evaluations == state.generation - ind.born + 1
+
+
+def test_relative_costs_are_shares_of_the_raw_fitness(tmp_path):
+    extra = "cost: {neuron: 0.03, synapse: 0.01, relative: true}\n"
+    state = evolve(config(tmp_path, generations=3, extra=extra), tmp_path / "run")
+    sized = [ind for ind in state.population if ind.net.size != (0, 0)]
+    assert sized, "no individual grew a synapse in 3 generations"
+    for ind in state.population:
+        hidden, synapses = ind.net.size
+        share = 0.03 * hidden + 0.01 * synapses
+        assert ind.fitness == pytest.approx(ind.raw_fitness - abs(ind.raw_fitness) * share)
+
+
+def test_relative_cost_charges_a_poor_net_less_than_a_good_one():
+    cost = Cost(neuron=0.02, synapse=0.01, relative=True)
+    poor, good = cost.charged(0.2, (1, 10)), cost.charged(1.0, (1, 10))
+    assert 0.2 - poor == pytest.approx(0.2 * 0.12) and 1.0 - good == pytest.approx(0.12)
+    assert cost.charged(-0.5, (1, 10)) < -0.5  # a larger net is worse also below zero
+    assert Cost(neuron=0.02, synapse=0.01).charged(0.2, (1, 10)) == pytest.approx(0.08)
 
 
 def test_reevaluate_never_evaluates_only_new_individuals(tmp_path):

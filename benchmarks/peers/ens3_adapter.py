@@ -92,6 +92,9 @@ class Ens3Settings:
     records the fitness without it, like every other method's."""
     cost_synapse: float = 0.0
     """ENS3's size cost per synapse (selection only, as ``cost_neuron``)."""
+    cost_relative: bool = False
+    """``cost.relative``: the costs as shares of the raw fitness (a synapse at 0.01 must buy
+    1 % more fitness), so a poor early net pays little for growing."""
     cost_start: float = 0.0
     """Share of the budget after which the size costs apply (0: from the start). The
     thesis let nets grow freely first and switched costs on later."""
@@ -209,7 +212,11 @@ def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
 
 
 def full_costs(settings: Ens3Settings) -> Cost:
-    return Cost(neuron=settings.cost_neuron, synapse=settings.cost_synapse)
+    return Cost(
+        neuron=settings.cost_neuron,
+        synapse=settings.cost_synapse,
+        relative=settings.cost_relative,
+    )
 
 
 def parameter_config(config: RunConfig, settings: Ens3Settings) -> RunConfig:
