@@ -39,10 +39,7 @@ import numpy as np  # noqa: E402
 
 from benchmarks.peers.common import TASKS, Evaluation, RunResult  # noqa: E402
 
-METHODS = ("ens3", "ens3-cost", "ens3-prune", "ens3-phase", "ens3-cost-phase", "neat", "cma")
-"""Every method the benchmark knows, in table order."""
 DEFAULT_METHODS = ("ens3", "neat", "cma")
-ENS3_VARIANTS = ("ens3", "ens3-cost", "ens3-prune", "ens3-phase", "ens3-cost-phase")
 PEERS = ("neat", "cma")
 COLORS = {
     "ens3": "tab:red",
@@ -67,6 +64,17 @@ ENS3_COST_PHASE = {**ENS3_COST, **ENS3_PHASE}
 """ens3-cost-phase: ens3-cost's size costs and sparser insertions with ens3-phase's
 parameter phase and pruning (the best of the session-5 tuning runs on seeds 101-110, with
 the foot sensor on the current frame: S5fk-phase-cost-small)."""
+ENS3_SETTINGS: dict[str, dict[str, Any]] = {
+    "ens3": {},
+    "ens3-cost": ENS3_COST,
+    "ens3-prune": ENS3_PRUNE,
+    "ens3-phase": ENS3_PHASE,
+    "ens3-cost-phase": ENS3_COST_PHASE,
+}
+"""Each ENS3 variant's settings that differ from :class:`Ens3Settings`' defaults."""
+ENS3_VARIANTS = tuple(ENS3_SETTINGS)
+METHODS = (*ENS3_VARIANTS, *PEERS)
+"""Every method the benchmark knows, in table order."""
 PEER_PACKAGES = {"neat": "neat-python", "cma": "cma"}
 """Import name -> distribution name of the optional peers."""
 NOTES_MARKER = "<!-- notes: text below this line is kept when the table is regenerated -->"
@@ -114,13 +122,7 @@ def make_method(name: str, args: argparse.Namespace, population: int | None) -> 
     if name in ENS3_VARIANTS:
         from benchmarks.peers.ens3_adapter import Ens3Method, Ens3Settings
 
-        options: dict[str, Any] = {
-            "ens3-cost": ENS3_COST,
-            "ens3-prune": ENS3_PRUNE,
-            "ens3-phase": ENS3_PHASE,
-            "ens3-cost-phase": ENS3_COST_PHASE,
-        }.get(name, {})
-        options = dict(options)
+        options = dict(ENS3_SETTINGS[name])
         if population is not None:
             options["population_size"] = population
         return Ens3Method(Ens3Settings(**options), name=name)
