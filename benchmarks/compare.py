@@ -47,6 +47,7 @@ COLORS = {
     "ens3-prune": "tab:purple",
     "ens3-phase": "tab:brown",
     "ens3-cost-phase": "tab:pink",
+    "ens3-relcost-phase": "tab:olive",
     "neat": "tab:blue",
     "cma": "tab:green",
 }
@@ -64,12 +65,23 @@ ENS3_COST_PHASE = {**ENS3_COST, **ENS3_PHASE}
 """ens3-cost-phase: ens3-cost's size costs and sparser insertions with ens3-phase's
 parameter phase and pruning (the best of the session-5 tuning runs on seeds 101-110, with
 the foot sensor on the current frame: S5fk-phase-cost-small)."""
+ENS3_RELCOST_PHASE = {
+    **ENS3_PHASE,
+    "cost_neuron": 0.02,
+    "cost_synapse": 0.005,
+    "cost_relative": True,
+}
+"""ens3-relcost-phase: ens3-phase with size costs as shares of the raw fitness (2 % per
+hidden neuron, 0.5 % per synapse: ``cost.relative``), so poor early nets grow almost
+freely and the costs mean the same on the rail leg and the hexapod, whose fitness scales
+differ (S6-phase-rel-mild on the tuning seeds; untuned on the hexapod)."""
 ENS3_SETTINGS: dict[str, dict[str, Any]] = {
     "ens3": {},
     "ens3-cost": ENS3_COST,
     "ens3-prune": ENS3_PRUNE,
     "ens3-phase": ENS3_PHASE,
     "ens3-cost-phase": ENS3_COST_PHASE,
+    "ens3-relcost-phase": ENS3_RELCOST_PHASE,
 }
 """Each ENS3 variant's settings that differ from :class:`Ens3Settings`' defaults."""
 ENS3_VARIANTS = tuple(ENS3_SETTINGS)

@@ -53,6 +53,10 @@ ENS3_VARIANTS = [
     Ens3Method(Ens3Settings(cost_synapse=0.01, cost_start=0.5), name="ens3-late-cost"),
     Ens3Method(Ens3Settings(cost_neuron=0.02, cost_plateau=2), name="ens3-plateau-cost"),
     Ens3Method(
+        Ens3Settings(cost_synapse=0.01, cost_relative=True, cost_start=0.5),
+        name="ens3-late-relative-cost",
+    ),
+    Ens3Method(
         Ens3Settings(prune_share=0.2, parameter_phase=0.4, parameter_sigma=0.3),
         name="ens3-parameter-phase-prune",
     ),
