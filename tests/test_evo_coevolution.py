@@ -77,15 +77,18 @@ def test_best_partners_evaluate_one_team_per_member_less_shared_ones(tmp_path):
     assert int(row["teams"]) == sizes - 3
 
 
-def test_member_fitness_is_mean_of_teams_that_credit_it_minus_own_costs(tmp_path):
-    costs = "cost: {neuron: 0.01, synapse: 0.001}\n"
+@pytest.mark.parametrize("relative", [False, True])
+def test_member_fitness_is_mean_of_teams_that_credit_it_minus_own_costs(tmp_path, relative):
+    costs = f"cost: {{neuron: 0.01, synapse: 0.001, relative: {str(relative).lower()}}}\n"
     state = evolve(config(tmp_path, generations=1, partners="mean", extra=costs), tmp_path / "r")
     teams = state.population
     for name in ("fore", "middle", "hind", "coupling"):
         for ind in state.populations[name]:
             own = [t.fitness for t in teams if t.net.meta["team"][name] == ind.id]
             hidden, synapses = ind.net.size
-            expected = np.mean(own) - 0.01 * hidden - 0.001 * synapses
+            cost = 0.01 * hidden + 0.001 * synapses
+            expected = np.mean(own) - (abs(np.mean(own)) * cost if relative else cost)
+            assert cost > 0  # every member has synapses, so the two kinds of cost differ
             assert len(own) >= 2  # teams: 2 rounds of random teams
             assert ind.fitness == pytest.approx(expected)
 
