@@ -15,7 +15,8 @@ trials (a net scored on two scenarios costs two). Per task and method it writes,
   below the ``NOTES_MARKER`` line in an existing compare.md is kept.
 
 ``--resume`` reuses the runs of an existing compare.json that match (task, method,
-seed, budget), so an interrupted benchmark continues where it stopped.
+seed, budget), so an interrupted benchmark continues where it stopped; a run whose
+method settings have changed since is run again (the message says which settings).
 """
 
 from __future__ import annotations
@@ -177,6 +178,22 @@ def save_results(path: Path, results: list[RunResult], command: str) -> None:
 
 
 # ---- summaries -------------------------------------------------------------------------
+def settings_change(
+    stored: dict[str, Any], current: dict[str, Any], defaults: dict[str, Any]
+) -> str | None:
+    """How a stored run's settings differ from what the method would run now, or None.
+
+    A key the stored run lacks (a setting added since) counts only if its current value is
+    not the method's default, which by convention keeps the earlier behaviour."""
+    stored, current, defaults = json.loads(json.dumps([stored, current, defaults]))
+    changes = [
+        f"{key}: {stored[key]!r} -> {value!r}" if key in stored else f"{key}: {value!r} (new)"
+        for key, value in current.items()
+        if (stored[key] != value if key in stored else defaults.get(key) != value)
+    ]
+    return ", ".join(changes) or None
+
+
 def quartiles(values: list[float]) -> tuple[float, float, float]:
     finite = [v for v in values if math.isfinite(v)]
     if not finite:
@@ -447,7 +464,9 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--cma-hidden", type=int, default=2, help="hidden neurons of CMA's net")
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results")
-    parser.add_argument("--resume", action="store_true", help="reuse matching runs of compare.json")
+    parser.add_argument(
+        "--resume", action="store_true", help="reuse compare.json's runs with the same settings"
+    )
     args = parser.parse_args(argv)
 
     missing = missing_peers()
@@ -481,6 +500,7 @@ def main(argv: list[str] | None = None) -> int:
         for task_name, budget in budgets.items():
             for seed in range(1, args.seeds + 1):
                 for method_name in args.methods:
+                    method = make_method(method_name, args, populations[task_name])
                     done = [
                         r
                         for r in previous
@@ -488,10 +508,21 @@ def main(argv: list[str] | None = None) -> int:
                         == (task_name, method_name, seed, budget)
                     ]
                     if done:
-                        continue
+                        task = TASKS[task_name]
+                        change = settings_change(
+                            done[0].settings, method.settings(task), type(method)().settings(task)
+                        )
+                        if change is None:
+                            continue
+                        print(
+                            f"compare: {task_name} {method_name} seed {seed}: settings changed "
+                            f"since it ran ({change}); running it again",
+                            flush=True,
+                        )
+                        results.remove(done[0])
                     started = time.perf_counter()
                     result = run_method(
-                        make_method(method_name, args, populations[task_name]),
+                        method,
                         TASKS[task_name],
                         budget=budget,
                         seed=seed,

@@ -307,3 +307,32 @@ def test_parameter_phase_changes_weights_only_after_its_start() -> None:
     assert {(e.hidden, e.synapses) for e in tuned[after:]} <= sizes
     assert {(e.hidden, e.synapses) for e in plain[after:]} - sizes, "the plain run grows on"
     assert runs[phase].trials_used == budget == len(tuned) * per_net
+
+
+def test_resume_reuses_runs_whose_settings_match_and_reruns_changed_ones(
+    tmp_path, monkeypatch, capsys
+) -> None:
+    argv = ["--budget", "20", "--seeds", "1", "--tasks", "none", "--methods", "ens3-phase"]
+    argv += ["--out", str(tmp_path), "--resume"]
+    assert compare.main(argv) == 0
+    first = compare.load_results(tmp_path / "compare.json")
+    capsys.readouterr()
+    assert compare.main(argv) == 0  # same settings: nothing runs again
+    assert compare.load_results(tmp_path / "compare.json") == first
+    assert "running it again" not in capsys.readouterr().out
+    changed = {**compare.ENS3_PHASE, "parameter_sigma": 0.5}
+    monkeypatch.setitem(compare.ENS3_SETTINGS, "ens3-phase", changed)
+    assert compare.main(argv) == 0
+    out = capsys.readouterr().out
+    assert "none ens3-phase seed 1: settings changed" in out
+    assert "parameter_sigma: 0.3 -> 0.5" in out
+    (rerun,) = compare.load_results(tmp_path / "compare.json")
+    assert rerun.settings["parameter_sigma"] == 0.5
+
+
+def test_a_setting_added_since_a_run_counts_only_when_it_leaves_its_default() -> None:
+    stored = {"sigma": 0.3}
+    defaults = {"sigma": 0.7, "relative": False}
+    assert compare.settings_change(stored, {"sigma": 0.3, "relative": False}, defaults) is None
+    change = compare.settings_change(stored, {"sigma": 0.3, "relative": True}, defaults)
+    assert change == "relative: True (new)"
