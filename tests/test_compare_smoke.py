@@ -57,6 +57,10 @@ ENS3_VARIANTS = [
         name="ens3-late-relative-cost",
     ),
     Ens3Method(
+        Ens3Settings(cost_synapse=0.01, cost_relative=True, cost_ramp=True, parameter_phase=0.3),
+        name="ens3-ramped-relative-cost",
+    ),
+    Ens3Method(
         Ens3Settings(prune_share=0.2, parameter_phase=0.4, parameter_sigma=0.3),
         name="ens3-parameter-phase-prune",
     ),

@@ -95,6 +95,10 @@ class Ens3Settings:
     cost_relative: bool = False
     """``cost.relative``: the costs as shares of the raw fitness (a synapse at 0.01 must buy
     1 % more fitness), so a poor early net pays little for growing."""
+    cost_ramp: bool = False
+    """If true, the size costs rise linearly from zero at the start to their full value
+    where the structural search ends (before the parameter phase and pruning): a net pays
+    little for growing early and much for its size late."""
     cost_start: float = 0.0
     """Share of the budget after which the size costs apply (0: from the start). The
     thesis let nets grow freely first and switched costs on later."""
@@ -211,10 +215,11 @@ def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
     )
 
 
-def full_costs(settings: Ens3Settings) -> Cost:
+def full_costs(settings: Ens3Settings, scale: float = 1.0) -> Cost:
+    """The size costs of ``settings``, times ``scale`` (``cost_ramp``)."""
     return Cost(
-        neuron=settings.cost_neuron,
-        synapse=settings.cost_synapse,
+        neuron=settings.cost_neuron * scale,
+        synapse=settings.cost_synapse * scale,
         relative=settings.cost_relative,
     )
 
@@ -230,7 +235,7 @@ def parameter_config(config: RunConfig, settings: Ens3Settings) -> RunConfig:
 def delayed_costs(settings: Ens3Settings) -> bool:
     """Whether the run starts without its size costs (switched on later)."""
     costs = settings.cost_neuron > 0 or settings.cost_synapse > 0
-    return costs and (settings.cost_start > 0 or settings.cost_plateau > 0)
+    return costs and (settings.cost_start > 0 or settings.cost_plateau > 0 or settings.cost_ramp)
 
 
 class BudgetedEvolution(Evolution):
@@ -327,7 +332,11 @@ class BudgetedEvolution(Evolution):
     def step(self, generation: int) -> None:
         """One engine generation, switching the size costs on when their time has come."""
         settings = self.settings
-        if delayed_costs(settings) and not self.costs_on:
+        if settings.cost_ramp and not self.parameters_only:
+            end = (1.0 - settings.prune_share - settings.parameter_phase) * self.full_budget
+            scale = min(1.0, self.scorer.budget.used / end) if end > 0 else 1.0
+            self.state.config = replace(self.state.config, cost=full_costs(settings, scale))
+        elif delayed_costs(settings) and not self.costs_on:
             share = self.scorer.budget.used / self.scorer.budget.limit
             best = self.scorer.recorder.best_fitness
             if best > self.plateau_best:
