@@ -21,6 +21,7 @@ from benchmarks import compare  # noqa: E402
 from benchmarks.peers.cma_adapter import CmaMethod, CmaSettings, FixedNet  # noqa: E402
 from benchmarks.peers.common import TASKS, run_method  # noqa: E402
 from benchmarks.peers.ens3_adapter import (  # noqa: E402
+    BudgetedEvolution,
     Ens3Method,
     Ens3Settings,
     direct_seed,
@@ -340,3 +341,22 @@ def test_a_setting_added_since_a_run_counts_only_when_it_leaves_its_default() ->
     assert compare.settings_change(stored, {"sigma": 0.3, "relative": False}, defaults) is None
     change = compare.settings_change(stored, {"sigma": 0.3, "relative": True}, defaults)
     assert change == "relative: True (new)"
+
+
+def test_ramped_costs_rise_from_zero_to_full_over_the_structural_search(monkeypatch) -> None:
+    seen = []
+    original = BudgetedEvolution.step
+
+    def step(self, generation):  # noqa: ANN001, ANN202
+        original(self, generation)
+        seen.append((self.state.config.cost.synapse, self.parameters_only))
+
+    monkeypatch.setattr(BudgetedEvolution, "step", step)
+    settings = Ens3Settings(cost_synapse=0.01, cost_ramp=True, parameter_phase=0.3)
+    with Evaluator(1) as evaluator:
+        run_method(Ens3Method(settings), TASK, budget=200, seed=1, evaluator=evaluator)
+    costs = [cost for cost, _ in seen]
+    assert costs[0] == 0.0 and costs == sorted(costs)
+    assert 0.0 < costs[len(costs) // 3] < 0.01
+    assert costs[-1] == pytest.approx(0.01)
+    assert seen[-1][1], "the run ended in the parameter phase, at full costs"
