@@ -90,16 +90,12 @@ def run_job(job: TrialJob) -> TrialReport:
 
 
 def fitness_of(
-    reports: Sequence[TrialReport],
-    weights: Mapping[str, float],
-    net_size: tuple[int, int],
-    cost_neuron: float,
-    cost_synapse: float,
+    reports: Sequence[TrialReport], weights: Mapping[str, float]
 ) -> tuple[float, dict[str, float], str | None]:
-    """(fitness, mean terms, error) of one individual from its trial reports.
+    """(raw fitness, mean terms, error) of one individual from its trial reports.
 
-    fitness = mean over scenarios x trials of sum_k weight_k * term_k
-              - cost_neuron * hidden neurons - cost_synapse * synapses.
+    raw fitness = mean over scenarios x trials of sum_k weight_k * term_k; the size costs
+    selection adds are :meth:`evo.config.Cost.charged`'s.
     """
     errors = [f"{r.scenario} trial {r.trial}: {r.error}" for r in reports if r.error]
     if errors or not reports:
@@ -109,9 +105,7 @@ def fitness_of(
     missing = [k for k in weights if k not in means]
     if missing:
         return math.nan, means, f"trial reported no term {', '.join(missing)}"
-    raw = sum(w * means[k] for k, w in weights.items())
-    hidden, synapses = net_size
-    return float(raw - cost_neuron * hidden - cost_synapse * synapses), means, None
+    return float(sum(w * means[k] for k, w in weights.items())), means, None
 
 
 class Evaluator:

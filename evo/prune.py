@@ -250,7 +250,7 @@ def trial_scorer(
             for trial in range(trials)
         ]
         reports: list[TrialReport] = list(evaluator.run(jobs))
-        value, _, _ = fitness_of(reports, weights, net.size, 0.0, 0.0)
+        value, _, _ = fitness_of(reports, weights)
         if on_score is not None:
             on_score(net, value)
         return value

@@ -314,7 +314,7 @@ class Evolution:
         ind: Individual, reports: list[TrialReport], weights: dict[str, float], config: RunConfig
     ) -> tuple[float, dict[str, float], str | None]:
         """(raw fitness without size costs, mean terms, error) of one evaluation."""
-        return fitness_of(reports, weights, ind.net.size, 0.0, 0.0)
+        return fitness_of(reports, weights)
 
     @staticmethod
     def charge(raw: float, ind: Individual, config: RunConfig) -> float:

@@ -425,8 +425,10 @@ def test_fitness_is_weighted_mean_minus_costs():
         TrialReport(1, "flat", 0, {"a": 1.0, "b": 4.0}),
         TrialReport(1, "flat", 1, {"a": 3.0, "b": 0.0}),
     ]
-    value, terms, error = fitness_of(reports, {"a": 2.0, "b": 0.5}, (2, 5), 0.1, 0.01)
+    raw, terms, error = fitness_of(reports, {"a": 2.0, "b": 0.5})
     assert error is None and terms == {"a": 2.0, "b": 2.0}
+    assert raw == pytest.approx(2 * 2 + 0.5 * 2)
+    value = Cost(neuron=0.1, synapse=0.01).charged(raw, (2, 5))
     assert value == pytest.approx(2 * 2 + 0.5 * 2 - 0.2 - 0.05)
 
 

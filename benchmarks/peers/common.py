@@ -232,11 +232,7 @@ def evaluate_nets(
     reports: dict[int, list[TrialReport]] = {ids[k]: [] for k in range(len(nets))}
     for report in evaluator.run(jobs):
         reports[report.individual].append(report)
-    values = []
-    for k, net in enumerate(nets):
-        value, _, _ = fitness_of(reports[ids[k]], task.weights, net.size, 0.0, 0.0)
-        values.append(value)
-    return values
+    return [fitness_of(reports[ids[k]], task.weights)[0] for k in range(len(nets))]
 
 
 def retest(

@@ -98,7 +98,8 @@ class Ens3Settings:
     cost_ramp: bool = False
     """If true, the size costs rise linearly from zero at the start to their full value
     where the structural search ends (before the parameter phase and pruning): a net pays
-    little for growing early and much for its size late."""
+    little for growing early and much for its size late. ``cost_start`` and
+    ``cost_plateau`` then do not apply."""
     cost_start: float = 0.0
     """Share of the budget after which the size costs apply (0: from the start). The
     thesis let nets grow freely first and switched costs on later."""
