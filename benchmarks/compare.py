@@ -500,6 +500,7 @@ def main(argv: list[str] | None = None) -> int:
         for task_name, budget in budgets.items():
             for seed in range(1, args.seeds + 1):
                 for method_name in args.methods:
+                    task = TASKS[task_name]
                     method = make_method(method_name, args, populations[task_name])
                     done = [
                         r
@@ -508,7 +509,6 @@ def main(argv: list[str] | None = None) -> int:
                         == (task_name, method_name, seed, budget)
                     ]
                     if done:
-                        task = TASKS[task_name]
                         change = settings_change(
                             done[0].settings, method.settings(task), type(method)().settings(task)
                         )
@@ -523,7 +523,7 @@ def main(argv: list[str] | None = None) -> int:
                     started = time.perf_counter()
                     result = run_method(
                         method,
-                        TASKS[task_name],
+                        task,
                         budget=budget,
                         seed=seed,
                         evaluator=evaluator,

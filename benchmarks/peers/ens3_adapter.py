@@ -333,9 +333,11 @@ class BudgetedEvolution(Evolution):
     def step(self, generation: int) -> None:
         """One engine generation, switching the size costs on when their time has come."""
         settings = self.settings
+        # trials after which the structural search ends (parameter phase, then pruning)
+        structure_end = (1.0 - settings.prune_share - settings.parameter_phase) * self.full_budget
+        used = self.scorer.budget.used
         if settings.cost_ramp and not self.parameters_only:
-            end = (1.0 - settings.prune_share - settings.parameter_phase) * self.full_budget
-            scale = min(1.0, self.scorer.budget.used / end) if end > 0 else 1.0
+            scale = min(1.0, used / structure_end) if structure_end > 0 else 1.0
             self.state.config = replace(self.state.config, cost=full_costs(settings, scale))
         elif delayed_costs(settings) and not self.costs_on:
             share = self.scorer.budget.used / self.scorer.budget.limit
@@ -350,8 +352,7 @@ class BudgetedEvolution(Evolution):
                 self.state.config = replace(self.state.config, cost=full_costs(settings))
                 self.event(f"generation {generation}: size costs on")
         if settings.parameter_phase > 0 and not self.parameters_only:
-            start = 1.0 - settings.prune_share - settings.parameter_phase
-            if self.scorer.budget.used >= start * self.full_budget:
+            if used >= structure_end:
                 self.parameters_only = True
                 self.state.config = parameter_config(self.state.config, settings)
                 self.event(f"generation {generation}: parameters only")
