@@ -37,9 +37,8 @@ import numpy as np
 from evo.coevolution_setup import POPULATIONS, coupling_rule
 from evo.config import Restrictions, RunConfig
 from evo.control import control_text
-from evo.population import Individual, initial_population, reproduce, selection_rng
+from evo.population import Individual, initial_population, next_generation
 from evo.run import Evolution, lineage_row
-from evo.selection import select
 from evo.setup import Prepared
 from evo.store import LINEAGE_COLUMNS, LOG_COLUMNS, RunState, RunStore
 from evo.teams import Team, credited_teams, make_teams
@@ -59,13 +58,13 @@ POPULATION_COLUMNS = (
 )
 """Per-population log columns, written as ``<population>_<column>`` after LOG_COLUMNS."""
 COEVOLUTION_LOG_COLUMNS = (
-    *LOG_COLUMNS,
+    *(c for c in LOG_COLUMNS if c != "island_best"),
     "teams",
     *(f"{p}_{c}" for p in POPULATIONS for c in POPULATION_COLUMNS),
 )
 """log.csv of a co-evolution: LOG_COLUMNS describe the teams (the assembled hexapods;
 ``population`` counts all members), then per population its own statistics."""
-COEVOLUTION_LINEAGE_COLUMNS = ("population", *LINEAGE_COLUMNS)
+COEVOLUTION_LINEAGE_COLUMNS = ("population", *(c for c in LINEAGE_COLUMNS if c != "island"))
 
 
 @dataclass
@@ -160,21 +159,8 @@ class Coevolution(Evolution):
             )
             state.next_ids[name] = max(ind.id for ind in members) + 1
             return members
-        previous = state.populations[name]
-        pop = config.population
-        counts = select(
-            np.array([ind.fitness for ind in previous]),
-            pop.size,
-            pop.pressure,
-            selection_rng(config.seed, generation, index),
-            method=pop.selection,
-            keep_best=pop.keep_best,
-            min_size=pop.min_size,
-            max_size=pop.max_size,
-        )
-        members, state.next_ids[name] = reproduce(
-            previous,
-            counts,
+        members, state.next_ids[name] = next_generation(
+            state.populations[name],
             generation,
             state.next_ids[name],
             breeding,

@@ -143,6 +143,14 @@ class Population:
     """Lower bound on the population size; missing places go to the best."""
     max_size: int = option(100, min=1)
     """Upper bound on the population size; surplus places are taken from the worst."""
+    islands: int = option(1, min=1, live=False, schedulable=False)
+    """Split the population into this many islands, each selected on its own with an equal
+    share of ``size``, ``min_size`` and ``max_size`` (and its own ``keep_best``): separate
+    searches, so one that is stuck early does not take the run with it. Single-population
+    runs only."""
+    migration_interval: int = option(10, min=1, schedulable=False)
+    """With islands: every this many generations each island receives a copy of the best
+    net of the island before it (a ring), evaluated as a newcomer."""
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -6,7 +6,8 @@ drawn k >= 1 survives unchanged and adds k - 1 copies, each varied with its own
 generator derived from (run seed, generation, child id), so a child is the same whatever
 order children are made in. Co-evolution runs several populations in one run: it passes
 each population's index, which joins the generators' keys, and the synapse rule its
-nets must obey (see :mod:`evo.variation`).
+nets must obey (see :mod:`evo.variation`). A population split into islands
+(:mod:`evo.islands`) is selected island by island, each island's index in that place.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from evo.config import RunConfig
+from evo.selection import select
 from evo.variation import SynapseRule, vary
 from nets import Net
 
@@ -47,6 +49,9 @@ class Individual:
     'elite')."""
     error: str | None = None
     """Why the latest evaluation failed, if it did."""
+    island: int = 0
+    """The island it lives on (``population.islands``; 0 without islands): children are
+    born on their parent's island, a migrant on the island it moves to."""
 
     @property
     def failed(self) -> bool:
@@ -86,26 +91,37 @@ def initial_population(
     seeds: Sequence[Net],
     config: RunConfig,
     *,
+    generation: int = 0,
+    first_id: int = 1,
     population_index: int | None = None,
     allowed: SynapseRule | None = None,
 ) -> list[Individual]:
-    """Generation 0: every seed net once, then varied copies of the seeds, in turn, up to N.
+    """Generation 0: every seed net once, then varied copies of the seeds, in turn, up to N;
+    with islands, member k lives on island k mod ``population.islands``.
 
+    ``generation`` and ``first_id`` make the same start later in a run (a restart);
     ``population_index`` and ``allowed`` are for co-evolution, see the module doc."""
-    resolved = config.at(0)
-    members = [Individual(id=i + 1, net=net, parent=None, born=0) for i, net in enumerate(seeds)]
-    next_id = len(members) + 1
+    resolved = config.at(generation)
+    islands = resolved.population.islands
+    members = [
+        Individual(id=first_id + i, net=net, parent=None, born=generation, island=i % islands)
+        for i, net in enumerate(seeds)
+    ]
+    next_id = first_id + len(members)
     while len(members) < resolved.population.size:
-        source = members[(next_id - 1) % len(seeds)]
+        source = members[(next_id - first_id) % len(seeds)]
         net = vary(
             source.net,
             resolved.variation,
             resolved.restrictions,
             resolved.mode,
-            variation_rng(resolved.seed, 0, next_id, population_index),
+            variation_rng(resolved.seed, generation, next_id, population_index),
             allowed,
         )
-        members.append(Individual(id=next_id, net=net, parent=source.id, born=0))
+        island = len(members) % islands
+        members.append(
+            Individual(id=next_id, net=net, parent=source.id, born=generation, island=island)
+        )
         next_id += 1
     return members
 
@@ -137,6 +153,49 @@ def reproduce(
                 variation_rng(config.seed, generation, next_id, population_index),
                 allowed,
             )
-            children.append(Individual(id=next_id, net=net, parent=parent.id, born=generation))
+            children.append(
+                Individual(
+                    id=next_id, net=net, parent=parent.id, born=generation, island=parent.island
+                )
+            )
             next_id += 1
     return survivors + children, next_id
+
+
+def next_generation(
+    previous: Sequence[Individual],
+    generation: int,
+    next_id: int,
+    config: RunConfig,
+    *,
+    share: float = 1.0,
+    population_index: int | None = None,
+    allowed: SynapseRule | None = None,
+) -> tuple[list[Individual], int]:
+    """Poisson selection on ``previous`` then reproduction: the members of ``generation``
+    and the next free id. ``config`` must be resolved for ``generation``.
+
+    ``share`` of ``population.size`` (and of its bounds) is the target: an island's part
+    of the population (:mod:`evo.islands`); ``population_index`` keys the selection
+    generator (a co-evolution's population or an island) and, with ``allowed``, the
+    variation as in :func:`reproduce`."""
+    pop = config.population
+    counts = select(
+        np.array([ind.fitness for ind in previous]),
+        pop.size * share,
+        pop.pressure,
+        selection_rng(config.seed, generation, population_index),
+        method=pop.selection,
+        keep_best=pop.keep_best,
+        min_size=max(1, math.ceil(pop.min_size * share)),
+        max_size=max(1, math.floor(pop.max_size * share)),
+    )
+    return reproduce(
+        previous,
+        counts,
+        generation,
+        next_id,
+        config,
+        population_index=population_index,
+        allowed=allowed,
+    )

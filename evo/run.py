@@ -3,7 +3,7 @@
 One generation g, in EvoSun's order::
 
     control.yaml changes applied          (live keys, logged)
-    population = reproduce(select(previous population), varied)     (g > 0)
+    population = reproduce(select(previous population), varied)     (g > 0; per island)
     evaluate every individual, parents included (fitness is noisy)
     log row, best net, lineage; checkpoint                          (atomic)
 
@@ -27,9 +27,9 @@ import numpy as np
 from evo.config import RunConfig
 from evo.control import apply_control, changes, control_text
 from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, trial_seed
-from evo.population import Individual, initial_population, reproduce, selection_rng
+from evo.islands import breed, island_best, on_islands
+from evo.population import Individual, initial_population
 from evo.prune import PruneResult, config_scorer, prune_net
-from evo.selection import select
 from evo.setup import Prepared, check_semantics
 from evo.store import RunState, RunStore
 from evo.tasks import option_items, task_terms
@@ -141,21 +141,11 @@ class Evolution:
             population = initial_population(state.seeds, state.config)
             state.next_id = max(ind.id for ind in population) + 1
         else:
-            fitness = np.array([ind.fitness for ind in state.population])
-            pop = config.population
-            counts = select(
-                fitness,
-                pop.size,
-                pop.pressure,
-                selection_rng(config.seed, generation),
-                method=pop.selection,
-                keep_best=pop.keep_best,
-                min_size=pop.min_size,
-                max_size=pop.max_size,
+            population, state.next_id, migrations = breed(
+                state.population, generation, state.next_id, config
             )
-            population, state.next_id = reproduce(
-                state.population, counts, generation, state.next_id, config
-            )
+            for migration in migrations:
+                self.event(f"generation {generation}: {migration}")
         evaluated_at = time.perf_counter()
         population, evaluations = self.evaluate(population, config, generation)
         self.seconds_evaluating += time.perf_counter() - evaluated_at
@@ -355,6 +345,7 @@ class Evolution:
             "failed": len(population) - len(alive),
             "evaluations": evaluations,
             "seconds": round(seconds, 3),
+            "island_best": island_summary(population, config.population.islands),
         }
         if best is not None:
             row.update({f"best_{k}": v for k, v in best.terms.items()})
@@ -479,12 +470,22 @@ def running_mean(
     return (ind.raw_fitness * n + raw) / (n + 1), mean_terms
 
 
+def island_summary(population: Sequence[Individual], islands: int) -> str | None:
+    """Each island's best fitness, space-separated ('nan' for an island without a
+    working net); None for a single population."""
+    if islands == 1:
+        return None
+    bests = [island_best(members) for members in on_islands(population, islands)]
+    return " ".join("nan" if b is None else f"{b.fitness:.4g}" for b in bests)
+
+
 def lineage_row(ind: Individual) -> dict:
     """One lineage.csv row: who an individual is, whose child, its size and fitness."""
     return {
         "id": ind.id,
         "parent": ind.parent,
         "born": ind.born,
+        "island": ind.island,
         "hidden": ind.net.size[0],
         "synapses": ind.net.size[1],
         "fitness": ind.fitness,

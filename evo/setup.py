@@ -77,6 +77,12 @@ def check_semantics(config: RunConfig, *, file: str | Path) -> None:
             file=file,
             key="population.reevaluate",
         )
+    if config.coevolution.enabled and config.population.islands > 1:
+        raise InputError(
+            "a co-evolution's populations are not split into islands; set population.islands to 1",
+            file=file,
+            key="population.islands",
+        )
     if config.coevolution.enabled and config.prune.evaluations > 0:
         raise InputError(
             "pruning works on one net; a co-evolution's best is a team - "

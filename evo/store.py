@@ -7,7 +7,7 @@ Layout (``DIR``)::
     setup.pkl        config and seed nets, written once: what --resume starts from
     checkpoint.pkl   population and run state after the last evaluated generation
     log.csv          one row per generation (see LOG_COLUMNS)
-    lineage.csv      one row per individual: id, parent, birth, size, first fitness
+    lineage.csv      one row per individual: id, parent, birth, island, size, first fitness
     events.log       resumes, control changes, failed individuals, interruptions
     best/gen-NNNNN.yaml   best net of each generation
     best.yaml        best net of the last evaluated generation
@@ -52,9 +52,11 @@ LOG_COLUMNS = (
     "failed",
     "evaluations",
     "seconds",
+    "island_best",
 )
-"""Fixed log columns; ``best_<term>`` columns for the fitness terms follow."""
-LINEAGE_COLUMNS = ("id", "parent", "born", "hidden", "synapses", "fitness")
+"""Fixed log columns; ``best_<term>`` columns for the fitness terms follow. ``island_best``:
+each island's best fitness, space-separated (empty without islands)."""
+LINEAGE_COLUMNS = ("id", "parent", "born", "island", "hidden", "synapses", "fitness")
 CHECKPOINT_VERSION = 1
 
 

@@ -44,12 +44,11 @@ from evo.config import (
     WeightChange,
 )
 from evo.evaluate import TrialReport
-from evo.population import Individual, variation_rng
+from evo.population import Individual, initial_population
 from evo.prune import PruneResult, max_evaluations
 from evo.run import Evolution, due_for_trials, start_run
 from evo.setup import Prepared, check_semantics
 from evo.tasks import interface_of, interface_world
-from evo.variation import vary
 from nets import Net, Synapse
 from nets.seeds.basic import empty
 
@@ -138,6 +137,12 @@ class Ens3Settings:
     structure first, then parameter tuning. Pruning, if any, follows as usual."""
     parameter_sigma: float = 0.0
     """If > 0: the weight sigma of the parameter phase (0: ``weight_sigma`` unchanged)."""
+    islands: int = 1
+    """``population.islands``: the population split into this many islands, each selected
+    on its own (1: one population)."""
+    migration_interval: int = 10
+    """``population.migration_interval``: generations between the islands' exchanges of
+    their best nets."""
     seed_net: str = "empty"
     """'empty' (the thesis' start: no synapses) or 'direct': as NEAT's full_direct
     start, generation 0 is ``population_size`` seed nets, each with every input wired to
@@ -192,6 +197,8 @@ def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
             pressure=settings.pressure,
             keep_best=settings.keep_best,
             reevaluate=settings.reevaluate,
+            islands=settings.islands,
+            migration_interval=settings.migration_interval,
         ),
         variation=Variation(
             weight=WeightChange(
@@ -371,22 +378,14 @@ class BudgetedEvolution(Evolution):
 
     def fresh_start(self, generation: int) -> None:
         """Generation ``generation`` as a new start population (see ``restart_after``):
-        the seed nets, then varied copies of them up to N, with new ids and this
-        generation's variation streams."""
+        generation 0's make-up (:func:`evo.population.initial_population`) with new ids and
+        this generation's variation streams."""
         state = self.state
         config = state.config.at(generation)
-        members = [
-            Individual(id=state.next_id + k, net=net, parent=None, born=generation)
-            for k, net in enumerate(state.seeds)
-        ]
-        next_id = state.next_id + len(members)
-        while len(members) < config.population.size:
-            source = state.seeds[(next_id - state.next_id) % len(state.seeds)]
-            rng = variation_rng(config.seed, generation, next_id)
-            net = vary(source, config.variation, config.restrictions, config.mode, rng)
-            members.append(Individual(id=next_id, net=net, parent=None, born=generation))
-            next_id += 1
-        state.next_id = next_id
+        members = initial_population(
+            state.seeds, state.config, generation=generation, first_id=state.next_id
+        )
+        state.next_id = max(ind.id for ind in members) + 1
         population, evaluations = self.evaluate(members, config, generation)
         state.population = population
         state.generation = generation
