@@ -338,6 +338,24 @@ def read_fitness_log(
     return found
 
 
+def read_island_bests(run: str | Path, *, log_name: str = "log.csv") -> np.ndarray | None:
+    """Each island's best fitness per logged generation (rows x islands) from the
+    ``island_best`` column of a run with ``population.islands``; None without islands."""
+    path = Path(run)
+    if path.is_dir():
+        path = path / log_name
+    with path.open(newline="") as handle:
+        cells = [
+            (row.get("island_best") or "").split()
+            for row in csv.DictReader(handle)
+            if any((v or "").strip() for v in row.values())
+        ]
+    if not cells or not any(cells):
+        return None
+    width = max(len(c) for c in cells)
+    return np.array([[_number(x) for x in c] + [math.nan] * (width - len(c)) for c in cells])
+
+
 def _number(text: str | None) -> float:
     try:
         return float(text) if text not in (None, "") else math.nan
@@ -356,7 +374,8 @@ def plot_fitness(
     dpi: int = 100,
 ) -> Figure:
     """Fitness over generations of one or several runs: a colour per run, a line style
-    per curve (best solid, mean dashed, median dotted)."""
+    per curve (best solid, mean dashed, median dotted); with islands, each island's best
+    as a thin line."""
     if not runs:
         raise InputError("name at least one run directory")
     styles = ["-", "--", ":", "-."]
@@ -375,6 +394,18 @@ def plot_fitness(
                 lw=1.3,
                 label=f"{name} {curve}",
             )
+        islands = read_island_bests(run, log_name=log_name)
+        if islands is not None:
+            for k in range(islands.shape[1]):
+                ax.plot(
+                    log[generation],
+                    islands[:, k],
+                    "-",
+                    color=palette(i % 10),
+                    lw=0.6,
+                    alpha=0.5,
+                    label=f"{name} best of each island" if k == 0 else None,
+                )
     ax.set_xlabel(generation)
     ax.set_ylabel("fitness")
     ax.grid(alpha=0.3)

@@ -65,6 +65,10 @@ ENS3_VARIANTS = [
         Ens3Settings(prune_share=0.2, parameter_phase=0.4, parameter_sigma=0.3),
         name="ens3-parameter-phase-prune",
     ),
+    Ens3Method(
+        Ens3Settings(islands=3, migration_interval=2, restart_after=3, prune_share=0.1),
+        name="ens3-islands-restart-prune",
+    ),
 ]
 
 

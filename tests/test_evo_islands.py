@@ -3,9 +3,11 @@
 import csv
 import math
 
+import numpy as np
 import pytest
 from conftest import assert_same_run, log_without_seconds
 
+from analysis.drawing import plot_fitness, read_island_bests
 from evo.api import evolve, resume
 from evo.config import Coevolution, Population, RunConfig
 from evo.islands import breed, island_best, on_islands
@@ -111,6 +113,11 @@ def test_island_run_logs_islands_migrates_and_keeps_every_island_alive(tmp_path)
     for row in rows:
         bests = [float(x) for x in row["island_best"].split()]
         assert len(bests) == 3 and max(bests) == pytest.approx(float(row["best_fitness"]), 1e-3)
+    islands = read_island_bests(out)
+    assert islands.shape == (len(rows), 3)
+    assert np.allclose(islands.max(axis=1), [float(r["best_fitness"]) for r in rows], rtol=1e-3)
+    figure = plot_fitness([out])
+    assert len(figure.axes[0].lines) == 3 + 3  # best, mean, median, and one per island
     events = (out / "events.log").read_text()
     assert events.count("migration: island") == 3 * 2  # generations 3 and 6
     people = lineage(out)
