@@ -38,7 +38,9 @@ class Migration:
 
 
 def on_islands(population: Sequence[Individual], islands: int) -> list[list[Individual]]:
-    """The members of each island, in population order."""
+    """The members of each island, in population order (all of them for one island)."""
+    if islands == 1:
+        return [list(population)]
     groups: list[list[Individual]] = [[] for _ in range(islands)]
     for ind in population:
         groups[ind.island].append(ind)

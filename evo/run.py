@@ -455,9 +455,13 @@ def elites(population: Sequence[Individual], keep_best: int) -> set[int]:
 
 def due_for_trials(population: Sequence[Individual], config: RunConfig) -> list[Individual]:
     """The individuals of ``population`` (in its order) evaluated this generation under
-    ``population.reevaluate``: :func:`needs_trials`, plus the elites with 'elite'."""
+    ``population.reevaluate``: :func:`needs_trials`, plus the elites with 'elite' (those of
+    every island with ``population.islands``)."""
     mode = config.population.reevaluate
-    chosen = elites(population, config.population.keep_best) if mode == "elite" else set()
+    chosen: set[int] = set()
+    if mode == "elite":  # each island's elites (the whole population's without islands)
+        for members in on_islands(population, config.population.islands):
+            chosen |= elites(members, config.population.keep_best)
     return [ind for ind in population if needs_trials(ind, mode) or ind.id in chosen]
 
 

@@ -12,6 +12,7 @@ from evo.api import evolve, resume
 from evo.config import Coevolution, Population, RunConfig
 from evo.islands import breed, island_best, on_islands
 from evo.population import Individual, initial_population
+from evo.run import due_for_trials
 from nets import seed_net
 from nets.errors import InputError
 
@@ -191,3 +192,15 @@ def test_island_selection_streams_differ_between_islands():
         m.fitness for m in on_islands(previous, 2)[1]
     ]
     assert draws[0] != draws[1]
+
+
+def test_reevaluate_elite_retests_the_elite_of_every_island():
+    config = RunConfig(
+        world="none",
+        population=Population(size=8, islands=2, keep_best=1, reevaluate="elite"),
+    )
+    members = initial_population([seed_net("empty", world="rail:hind")], config)
+    veterans = scored(members, [float(m.id) for m in members])  # best: ids 7 and 8
+    assert {m.id for m in due_for_trials(veterans, config)} == {7, 8}
+    single = RunConfig(world="none", population=Population(size=8, keep_best=1, reevaluate="elite"))
+    assert {m.id for m in due_for_trials(veterans, single)} == {8}

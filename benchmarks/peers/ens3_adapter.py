@@ -9,8 +9,8 @@ costs, like every other method's), switches the size costs on when
 (``restart_after``), switches to the engine's parameters-only mode for the last
 ``parameter_phase`` of the budget before pruning and, with ``prune_share``, ends by pruning
 the best net seen (:mod:`evo.prune`) and reporting the pruned net. Whether survivors are
-evaluated again is the engine's ``population.reevaluate``; every trial run is charged to the
-budget.
+evaluated again is the engine's ``population.reevaluate``, and whether the population is
+split into islands its ``population.islands``; every trial run is charged to the budget.
 
 Operator settings are configs/quickstart.yaml's except where a field says otherwise
 (tuned on seeds 101-110, not the table's; compare.md's notes list what was tried); for
