@@ -49,6 +49,7 @@ COLORS = {
     "ens3-phase": "tab:brown",
     "ens3-cost-phase": "tab:pink",
     "ens3-relcost-phase": "tab:olive",
+    "ens3-islands-phase": "tab:cyan",
     "neat": "tab:blue",
     "cma": "tab:green",
 }
@@ -76,6 +77,11 @@ ENS3_RELCOST_PHASE = {
 hidden neuron, 0.5 % per synapse: ``cost.relative``), so poor early nets grow almost
 freely and the costs mean the same on the rail leg and the hexapod, whose fitness scales
 differ (S6-phase-rel-mild on the tuning seeds; untuned on the hexapod)."""
+ENS3_ISLANDS_PHASE = {**ENS3_PHASE, "islands": 2, "migration_interval": 10}
+"""ens3-islands-phase: ens3-phase with its population split into two islands of 10 that
+exchange their best nets every 10 generations (``population.islands``), against runs that
+settle early on a poor structure (S7-phase-isl2-i10 on the tuning seeds: no seed below
+0.9)."""
 ENS3_SETTINGS: dict[str, dict[str, Any]] = {
     "ens3": {},
     "ens3-cost": ENS3_COST,
@@ -83,6 +89,7 @@ ENS3_SETTINGS: dict[str, dict[str, Any]] = {
     "ens3-phase": ENS3_PHASE,
     "ens3-cost-phase": ENS3_COST_PHASE,
     "ens3-relcost-phase": ENS3_RELCOST_PHASE,
+    "ens3-islands-phase": ENS3_ISLANDS_PHASE,
 }
 """Each ENS3 variant's settings that differ from :class:`Ens3Settings`' defaults."""
 ENS3_VARIANTS = tuple(ENS3_SETTINGS)
