@@ -25,6 +25,7 @@ from benchmarks.peers.ens3_adapter import (  # noqa: E402
     Ens3Method,
     Ens3Settings,
     direct_seed,
+    run_config,
     seed_nets,
 )
 from benchmarks.peers.neat_adapter import (  # noqa: E402
@@ -66,7 +67,13 @@ ENS3_VARIANTS = [
         name="ens3-parameter-phase-prune",
     ),
     Ens3Method(
-        Ens3Settings(islands=3, migration_interval=2, restart_after=3, prune_share=0.1),
+        Ens3Settings(
+            islands=3,
+            migration_interval=2,
+            restart_after=3,
+            prune_share=0.1,
+            initial_population_size=30,
+        ),
         name="ens3-islands-restart-prune",
     ),
 ]
@@ -364,3 +371,25 @@ def test_ramped_costs_rise_from_zero_to_full_over_the_structural_search(monkeypa
     assert 0.0 < costs[len(costs) // 3] < 0.01
     assert costs[-1] == pytest.approx(0.01)
     assert seen[-1][1], "the run ended in the parameter phase, at full costs"
+
+
+def test_a_larger_generation_zero_samples_more_start_nets_then_shrinks() -> None:
+    """initial_population_size: generation 0 evaluates that many nets, later generations
+    aim at population_size again."""
+    settings = Ens3Settings(initial_population_size=30, reevaluate="never")
+    config = run_config(TASK, settings, seed=3)
+    assert config.at(0).population.size == 30 and config.at(1).population.size == 20
+    with Evaluator(1) as evaluator:
+        wide = run_method(Ens3Method(settings), TASK, budget=120, seed=3, evaluator=evaluator)
+        plain = run_method(
+            Ens3Method(Ens3Settings(reevaluate="never")),
+            TASK,
+            budget=120,
+            seed=3,
+            evaluator=evaluator,
+        )
+    # generation 0 is the seed net and its varied copies: the plain run's 20 are the
+    # wide run's first 20, and the wide run's next 10 are more of the same kind of copies
+    assert wide.evaluations[:20] == plain.evaluations[:20]
+    assert wide.evaluations[20:30] != plain.evaluations[20:30]
+    assert wide.trials_used == plain.trials_used == 120

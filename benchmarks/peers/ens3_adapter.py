@@ -47,6 +47,7 @@ from evo.evaluate import TrialReport
 from evo.population import Individual, initial_population
 from evo.prune import PruneResult, max_evaluations
 from evo.run import Evolution, due_for_trials, start_run
+from evo.schedule import Schedule
 from evo.setup import Prepared, check_semantics
 from evo.tasks import interface_of, interface_world
 from nets import Net, Synapse
@@ -66,6 +67,10 @@ class Ens3Settings:
     population_size: int = 20
     """Target population size N (quickstart: 30; at these small budgets more generations
     of a smaller population did better in a 2-seed trial on rail:hind)."""
+    initial_population_size: int = 0
+    """If larger than ``population_size``: generation 0 has this many nets (varied copies of
+    the seed net, a wider first sample of structures), later generations
+    ``population_size`` (a ``population.size`` schedule)."""
     pressure: float = 1.0
     """Selection pressure gamma (quickstart: 0.55; tuned with ``population_size``)."""
     keep_best: int = 2
@@ -193,7 +198,7 @@ def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
         fitness=dict(task.weights),
         cost=Cost(neuron=0.0, synapse=0.0) if delayed_costs(settings) else full_costs(settings),
         population=Population(
-            size=settings.population_size,
+            size=population_sizes(settings),
             pressure=settings.pressure,
             keep_best=settings.keep_best,
             reevaluate=settings.reevaluate,
@@ -221,6 +226,14 @@ def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
             delete_neuron=DeleteNeuron(probability=settings.delete_neuron_probability),
         ),
     )
+
+
+def population_sizes(settings: Ens3Settings) -> int | Schedule:
+    """``population.size``: a schedule from ``initial_population_size`` at generation 0 to
+    ``population_size`` from generation 1, or just ``population_size``."""
+    if settings.initial_population_size > settings.population_size:
+        return Schedule(((0, settings.initial_population_size), (1, settings.population_size)))
+    return settings.population_size
 
 
 def full_costs(settings: Ens3Settings, scale: float = 1.0) -> Cost:
