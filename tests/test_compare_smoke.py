@@ -67,6 +67,10 @@ ENS3_VARIANTS = [
         name="ens3-parameter-phase-prune",
     ),
     Ens3Method(
+        Ens3Settings(islands=2, parameter_phase=0.4, merge_islands=True),
+        name="ens3-islands-merged-for-the-phase",
+    ),
+    Ens3Method(
         Ens3Settings(
             islands=3,
             migration_interval=2,
@@ -393,3 +397,26 @@ def test_a_larger_generation_zero_samples_more_start_nets_then_shrinks() -> None
     assert wide.evaluations[:20] == plain.evaluations[:20]
     assert wide.evaluations[20:30] != plain.evaluations[20:30]
     assert wide.trials_used == plain.trials_used == 120
+
+
+def test_islands_merge_into_one_population_when_the_parameter_phase_begins(monkeypatch) -> None:
+    """merge_islands: both islands live until the parameter phase; from its first
+    generation on there is one population, and the budget is still used exactly."""
+    seen = []
+    original = BudgetedEvolution.step
+
+    def step(self, generation):  # noqa: ANN001, ANN202
+        original(self, generation)
+        islands = {ind.island for ind in self.state.population}
+        seen.append((self.parameters_only, self.state.config.population.islands, islands))
+
+    monkeypatch.setattr(BudgetedEvolution, "step", step)
+    settings = Ens3Settings(islands=2, parameter_phase=0.5, merge_islands=True)
+    with Evaluator(1) as evaluator:
+        result = run_method(Ens3Method(settings), TASK, budget=200, seed=1, evaluator=evaluator)
+    before = [s for s in seen if not s[0]]
+    after = [s for s in seen if s[0]]
+    assert before and after
+    assert all(count == 2 and islands == {0, 1} for _, count, islands in before)
+    assert all(count == 1 and islands == {0} for _, count, islands in after)
+    assert result.trials_used == 200

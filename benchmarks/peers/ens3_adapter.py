@@ -148,6 +148,9 @@ class Ens3Settings:
     migration_interval: int = 10
     """``population.migration_interval``: generations between the islands' exchanges of
     their best nets."""
+    merge_islands: bool = False
+    """With islands and a parameter phase: the islands become one population when the phase
+    begins, so the tuning is spent on the best structures found by any island."""
     seed_net: str = "empty"
     """'empty' (the thesis' start: no synapses) or 'direct': as NEAT's full_direct
     start, generation 0 is ``population_size`` seed nets, each with every input wired to
@@ -376,6 +379,9 @@ class BudgetedEvolution(Evolution):
                 self.parameters_only = True
                 self.state.config = parameter_config(self.state.config, settings)
                 self.event(f"generation {generation}: parameters only")
+                if settings.merge_islands and settings.islands > 1:
+                    self.merge_islands()
+                    self.event(f"generation {generation}: islands merged")
         if settings.restart_after > 0 and generation > 0:
             best = self.since_restart
             if best > self.restart_best:
@@ -388,6 +394,14 @@ class BudgetedEvolution(Evolution):
                 self.fresh_start(generation)
                 return
         super().step(generation)
+
+    def merge_islands(self) -> None:
+        """One population from here on: every member moves to island 0 and selection
+        compares them all (see ``merge_islands``)."""
+        state = self.state
+        state.population = [replace(ind, island=0) for ind in state.population]
+        population = replace(state.config.population, islands=1)
+        state.config = replace(state.config, population=population)
 
     def fresh_start(self, generation: int) -> None:
         """Generation ``generation`` as a new start population (see ``restart_after``):
