@@ -50,6 +50,7 @@ COLORS = {
     "ens3-cost-phase": "tab:pink",
     "ens3-relcost-phase": "tab:olive",
     "ens3-islands-phase": "tab:cyan",
+    "ens3-islands-merge": "tab:gray",
     "neat": "tab:blue",
     "cma": "tab:green",
 }
@@ -82,6 +83,10 @@ ENS3_ISLANDS_PHASE = {**ENS3_PHASE, "islands": 2, "migration_interval": 10}
 exchange their best nets every 10 generations (``population.islands``), against runs that
 settle early on a poor structure (S7-phase-isl2-i10 on the tuning seeds: no seed below
 0.9)."""
+ENS3_ISLANDS_MERGE = {**ENS3_ISLANDS_PHASE, "merge_islands": True}
+"""ens3-islands-merge: ens3-islands-phase whose islands become one population when the
+parameter phase begins, so the tuning goes to the best structures of either island
+(S7-phase-isl2-i10-merge on the tuning seeds)."""
 ENS3_SETTINGS: dict[str, dict[str, Any]] = {
     "ens3": {},
     "ens3-cost": ENS3_COST,
@@ -90,6 +95,7 @@ ENS3_SETTINGS: dict[str, dict[str, Any]] = {
     "ens3-cost-phase": ENS3_COST_PHASE,
     "ens3-relcost-phase": ENS3_RELCOST_PHASE,
     "ens3-islands-phase": ENS3_ISLANDS_PHASE,
+    "ens3-islands-merge": ENS3_ISLANDS_MERGE,
 }
 """Each ENS3 variant's settings that differ from :class:`Ens3Settings`' defaults."""
 ENS3_VARIANTS = tuple(ENS3_SETTINGS)
