@@ -71,8 +71,8 @@ def breed(
         members, next_id = next_generation(previous, generation, next_id, config)
         return members, next_id, []
     groups = on_islands(previous, islands)
-    bests = [island_best(group) for group in groups]
     migrate = migration_due(generation, config)
+    bests = [island_best(group) for group in groups] if migrate else []
     population: list[Individual] = []
     migrations: list[Migration] = []
     for island, group in enumerate(groups):
@@ -82,8 +82,8 @@ def breed(
             )
             population.extend(members)
         source = (island - 1) % islands
-        emigrant = bests[source]
-        if migrate and emigrant is not None:
+        emigrant = bests[source] if migrate else None
+        if emigrant is not None:
             population.append(
                 Individual(
                     id=next_id,

@@ -2,6 +2,7 @@
 
 import csv
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -11,8 +12,9 @@ from analysis.drawing import plot_fitness, read_island_bests
 from evo.api import evolve, resume
 from evo.config import Coevolution, Population, RunConfig
 from evo.islands import breed, island_best, on_islands
-from evo.population import Individual, initial_population
+from evo.population import initial_population, reproduce, selection_rng
 from evo.run import due_for_trials
+from evo.selection import select
 from nets import seed_net
 from nets.errors import InputError
 
@@ -43,16 +45,7 @@ def lineage(run):
 def scored(members, values):
     """``members`` with the given fitness values (as if evaluated)."""
     return [
-        Individual(
-            id=m.id,
-            net=m.net,
-            parent=m.parent,
-            born=m.born,
-            island=m.island,
-            fitness=v,
-            raw_fitness=v,
-            evaluations=1,
-        )
+        replace(m, fitness=v, raw_fitness=v, evaluations=1)
         for m, v in zip(members, values, strict=True)
     ]
 
@@ -142,17 +135,32 @@ def test_island_run_is_the_same_for_one_and_two_workers_and_when_resumed(tmp_pat
     assert_same_run(tmp_path / "one", tmp_path / "part", files=("best.yaml", "lineage.csv"))
 
 
-def test_one_island_is_plain_ens3(tmp_path):
-    """islands: 1 runs exactly as a config without the key."""
+def test_one_island_is_plain_ens3_selection_and_reproduction(tmp_path):
+    """With one island, breeding is the single population's: the selection generator of
+    (seed, generation) without an island index, one draw over everyone; and the run logs
+    no island column."""
+    config = RunConfig(world="none", seed=4, population=Population(size=12, pressure=1.0))
+    members = initial_population([seed_net("empty", world="rail:hind")], config)
+    previous = scored(members, [float(m.id % 5) for m in members])
+    pop = config.population
+    counts = select(
+        np.array([m.fitness for m in previous]),
+        pop.size,
+        pop.pressure,
+        selection_rng(config.seed, 3),
+        keep_best=pop.keep_best,
+        min_size=pop.min_size,
+        max_size=pop.max_size,
+    )
+    expected, expected_next = reproduce(previous, counts, 3, 100, config)
+    bred, next_id, migrations = breed(previous, 3, 100, config)
+    assert (bred, next_id, migrations) == (expected, expected_next, [])
     plain = tmp_path / "plain.yaml"
-    text = CONFIG.format(seed=5, generations=4).replace(", islands: 3, migration_interval: 3", "")
-    plain.write_text(text)
-    one = tmp_path / "one.yaml"
-    one.write_text(text.replace("keep_best: 1", "keep_best: 1, islands: 1"))
-    evolve(plain, tmp_path / "a")
-    evolve(one, tmp_path / "b")
-    assert_same_run(tmp_path / "a", tmp_path / "b", files=("best.yaml", "lineage.csv"))
-    assert all(not row["island_best"] for row in log_without_seconds(tmp_path / "a"))
+    plain.write_text(
+        CONFIG.format(seed=5, generations=3).replace(", islands: 3, migration_interval: 3", "")
+    )
+    evolve(plain, tmp_path / "run")
+    assert all(not row["island_best"] for row in log_without_seconds(tmp_path / "run"))
 
 
 def test_islands_in_a_coevolution_are_refused_naming_the_key(tmp_path):
