@@ -300,6 +300,20 @@ def plot_traces(
 
 
 # ---- fitness curves of run directories ---------------------------------------------------
+def log_rows(run: str | Path, log_name: str = "log.csv") -> tuple[Path, list[dict[str, str]]]:
+    """The CSV file of ``run`` (a run directory or the file itself) and its non-blank rows."""
+    path = Path(run)
+    if path.is_dir():
+        path = path / log_name
+    if not path.is_file():
+        raise InputError(f"no fitness log {path}")
+    with path.open(newline="") as handle:
+        rows = [
+            row for row in csv.DictReader(handle) if any((v or "").strip() for v in row.values())
+        ]
+    return path, rows
+
+
 def read_fitness_log(
     run: str | Path,
     *,
@@ -313,15 +327,7 @@ def read_fitness_log(
     the column ``name`` or, failing that, ``name_fitness`` (the run store's spelling);
     curves missing from the file are left out, cells that are not numbers become NaN,
     and without a generation column rows are numbered from 0."""
-    path = Path(run)
-    if path.is_dir():
-        path = path / log_name
-    if not path.is_file():
-        raise InputError(f"no fitness log {path}")
-    with path.open(newline="") as handle:
-        rows = [
-            row for row in csv.DictReader(handle) if any((v or "").strip() for v in row.values())
-        ]
+    path, rows = log_rows(run, log_name)
     columns = set(rows[0]) if rows else set()
     found: dict[str, np.ndarray] = {}
     for curve in curves:
@@ -341,15 +347,8 @@ def read_fitness_log(
 def read_island_bests(run: str | Path, *, log_name: str = "log.csv") -> np.ndarray | None:
     """Each island's best fitness per logged generation (rows x islands) from the
     ``island_best`` column of a run with ``population.islands``; None without islands."""
-    path = Path(run)
-    if path.is_dir():
-        path = path / log_name
-    with path.open(newline="") as handle:
-        cells = [
-            (row.get("island_best") or "").split()
-            for row in csv.DictReader(handle)
-            if any((v or "").strip() for v in row.values())
-        ]
+    _, rows = log_rows(run, log_name)
+    cells = [(row.get("island_best") or "").split() for row in rows]
     if not cells or not any(cells):
         return None
     width = max(len(c) for c in cells)
