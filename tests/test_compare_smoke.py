@@ -80,6 +80,12 @@ ENS3_VARIANTS = [
         ),
         name="ens3-islands-restart-prune",
     ),
+    Ens3Method(
+        Ens3Settings(
+            islands=2, parameter_phase=0.4, parameter_optimizer="cma", prune_share=0.1
+        ),
+        name="ens3-islands-cma-phase-prune",
+    ),
 ]
 
 
@@ -420,3 +426,47 @@ def test_islands_merge_into_one_population_when_the_parameter_phase_begins(monke
     assert all(count == 2 and islands == {0, 1} for _, count, islands in before)
     assert all(count == 1 and islands == {0} for _, count, islands in after)
     assert result.trials_used == 200
+
+
+def test_cma_phase_tunes_the_recorded_best_net_with_its_structure_fixed(monkeypatch) -> None:
+    """parameter_optimizer 'cma': from the switch on, every net is the recorded best net
+    of that moment with other weights and biases (same neurons, same synapses), the
+    first samples lie around that net's own values, and the budget is used exactly."""
+    starts, samples = [], []
+    original_start, original_step = BudgetedEvolution.start_cma, BudgetedEvolution.cma_step
+
+    def start_cma(self):  # noqa: ANN001, ANN202
+        starts.append(self.best[0].net)
+        return original_start(self)
+
+    def cma_step(self, generation):  # noqa: ANN001, ANN202
+        original_step(self, generation)
+        samples.append([ind.net for ind in self.state.population])
+
+    monkeypatch.setattr(BudgetedEvolution, "start_cma", start_cma)
+    monkeypatch.setattr(BudgetedEvolution, "cma_step", cma_step)
+    settings = Ens3Settings(parameter_phase=0.5, parameter_optimizer="cma", parameter_sigma=0.1)
+    with Evaluator(1) as evaluator:
+        result = run_method(Ens3Method(settings), TASK, budget=200, seed=2, evaluator=evaluator)
+    assert len(starts) == 1 and len(samples) >= 2
+    (tuned,) = starts
+
+    def shape(net):  # noqa: ANN001, ANN202
+        return (
+            [(n.id, n.role) for n in net.neurons],
+            [(s.source, s.target) for s in net.synapses],
+        )
+
+    nets = [net for generation in samples for net in generation]
+    assert all(shape(net) == shape(tuned) for net in nets)
+    values = [s.weight for s in tuned.synapses]
+    first = np.array([[s.weight for s in net.synapses] for net in samples[0]])
+    assert not np.allclose(first, values), "the samples vary the weights"
+    assert np.abs(first - values).max() < 1.0, "around the tuned net's own weights (sigma 0.1)"
+    assert result.trials_used == 200
+    assert result.best_fitness == max(e.fitness for e in result.evaluations)
+
+
+def test_an_unknown_parameter_optimizer_is_refused_by_name() -> None:
+    with pytest.raises(ValueError, match="parameter_optimizer 'adam'.*'ens3', 'cma'"):
+        Ens3Settings(parameter_optimizer="adam")

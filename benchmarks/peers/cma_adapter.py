@@ -15,7 +15,7 @@ from the run's SeedSequence; ``seed=nan`` keeps pycma from seeding ``numpy.rando
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -73,15 +73,74 @@ class FixedNet:
         """The template with the weights and biases of ``vector``."""
         count = len(self.template.synapses)
         synapses = tuple(
-            Synapse(source=s.source, target=s.target, weight=float(w))
+            replace(s, weight=float(w))
             for s, w in zip(self.template.synapses, vector[:count], strict=True)
         )
         bias = dict(zip((n.id for n in self._biased), vector[count:], strict=True))
         neurons = tuple(
-            Neuron(id=n.id, role=n.role, label=n.label, bias=float(bias.get(n.id, 0.0)))
-            for n in self.template.neurons
+            replace(n, bias=float(bias[n.id])) if n.id in bias else n for n in self.template.neurons
         )
-        return Net(neurons=neurons, synapses=synapses, name="cma")
+        return replace(self.template, neurons=neurons, synapses=synapses)
+
+    def vector(self) -> np.ndarray:
+        """The template's own weights and biases, in the order of :meth:`net`."""
+        weights = [s.weight for s in self.template.synapses]
+        return np.array(weights + [n.bias for n in self._biased], dtype=float)
+
+
+class CmaSearch:
+    """pycma's ask and tell on a layout's vectors, restarting when pycma's stopping rules
+    fire: from the best vector seen, with the initial step size.
+
+    ``tell`` takes fitness values (higher is better; NaN for a failed net, told as the
+    worst of its generation), so a caller never sees pycma's minimisation."""
+
+    def __init__(
+        self,
+        dimension: int,
+        mean: np.ndarray,
+        sigma0: float,
+        rng: np.random.Generator,
+        *,
+        popsize: int | None = None,
+        diagonal: bool = False,
+    ) -> None:
+        self.options: dict[str, Any] = {
+            "seed": math.nan,
+            "randn": lambda lam, n: rng.standard_normal((lam, n)),
+            "verbose": -9,
+            "verb_log": 0,
+            "verb_disp": 0,
+            "CMA_diagonal": diagonal,
+        }
+        if popsize:
+            self.options["popsize"] = popsize
+        self.sigma0 = sigma0
+        self.best_value, self.best_vector = -math.inf, np.asarray(mean, dtype=float)
+        self.restarts = 0
+        self.strategy = self._start(self.best_vector)
+
+    def _start(self, mean: np.ndarray) -> Any:
+        import cma
+
+        return cma.CMAEvolutionStrategy(mean, self.sigma0, dict(self.options))
+
+    def ask(self) -> list[np.ndarray]:
+        """This generation's vectors (after a restart if pycma has stopped)."""
+        if self.strategy.stop():
+            self.restarts += 1
+            self.strategy = self._start(self.best_vector)
+        return self.strategy.ask()
+
+    def tell(self, vectors: list[np.ndarray], values: list[float]) -> None:
+        """The fitness of every vector of the last ``ask``."""
+        finite = [v for v in values if math.isfinite(v)]
+        worst = min(finite) if finite else 0.0
+        losses = [-v if math.isfinite(v) else -worst for v in values]
+        self.strategy.tell(vectors, losses)
+        k = int(np.argmin(losses))
+        if -losses[k] > self.best_value:
+            self.best_value, self.best_vector = -losses[k], np.array(vectors[k])
 
 
 @dataclass(frozen=True)
@@ -96,39 +155,23 @@ class CmaMethod:
         return {**asdict(self.options), "parameters": layout.dimension}
 
     def run(self, task: BenchTask, scorer: Scorer, seed: np.random.SeedSequence) -> None:
-        import cma
-
         layout = FixedNet.for_world(task.world, self.options.hidden)
-        rng = np.random.default_rng(seed)
-        mean = np.zeros(layout.dimension)
+        search = CmaSearch(
+            layout.dimension,
+            np.zeros(layout.dimension),
+            self.options.sigma0,
+            np.random.default_rng(seed),
+            popsize=self.options.popsize,
+            diagonal=layout.dimension > self.options.diagonal_above,
+        )
         generation = 0
         next_id = 1
-        best_value, best_vector = math.inf, mean
         while scorer.budget.nets_that_fit(1, task) > 0:
-            options: dict[str, Any] = {
-                "seed": math.nan,
-                "randn": lambda lam, n: rng.standard_normal((lam, n)),
-                "verbose": -9,
-                "verb_log": 0,
-                "verb_disp": 0,
-                "CMA_diagonal": layout.dimension > self.options.diagonal_above,
-            }
-            if self.options.popsize:
-                options["popsize"] = self.options.popsize
-            strategy = cma.CMAEvolutionStrategy(mean, self.options.sigma0, options)
-            while not strategy.stop():
-                vectors = strategy.ask()
-                ids = list(range(next_id, next_id + len(vectors)))
-                next_id += len(vectors)
-                values = scorer.score([layout.net(x) for x in vectors], generation, ids)
-                generation += 1
-                if len(values) < len(vectors):
-                    return
-                finite = [-v for v in values if math.isfinite(v)]
-                worst = max(finite) if finite else 0.0
-                losses = [-v if math.isfinite(v) else worst for v in values]
-                strategy.tell(vectors, losses)
-                k = int(np.argmin(losses))
-                if losses[k] < best_value:
-                    best_value, best_vector = losses[k], np.array(vectors[k])
-            mean = best_vector  # restart around the best vector found so far
+            vectors = search.ask()
+            ids = list(range(next_id, next_id + len(vectors)))
+            next_id += len(vectors)
+            values = scorer.score([layout.net(x) for x in vectors], generation, ids)
+            generation += 1
+            if len(values) < len(vectors):
+                return
+            search.tell(vectors, values)

@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from benchmarks.peers.cma_adapter import CmaSearch, FixedNet
 from benchmarks.peers.common import BenchTask, Scorer
 from evo.config import (
     BiasChange,
@@ -55,6 +56,9 @@ from nets.seeds.basic import empty
 
 DIRECT_SEED_STREAM = 7
 """SeedSequence word of the 'direct' seed net's weights (apart from the engine's streams)."""
+
+PARAMETER_OPTIMIZERS = ("ens3", "cma")
+"""Values of ``Ens3Settings.parameter_optimizer``."""
 
 CONFIG_SOURCE = "<benchmarks/compare.py>"
 """Stands in for a config file name in the engine's error messages."""
@@ -141,7 +145,14 @@ class Ens3Settings:
     engine's parameters-only mode (``mode: parameters``: no structural operators), EvoSun's
     structure first, then parameter tuning. Pruning, if any, follows as usual."""
     parameter_sigma: float = 0.0
-    """If > 0: the weight sigma of the parameter phase (0: ``weight_sigma`` unchanged)."""
+    """If > 0: the weight sigma of the parameter phase (0: ``weight_sigma`` unchanged); with
+    ``parameter_optimizer: cma`` CMA-ES's initial step size (0: 0.3)."""
+    parameter_optimizer: str = "ens3"
+    """Who tunes the weights in the parameter phase: 'ens3' (the engine's parameters-only
+    mode) or 'cma': a hybrid, ENS3's structure search followed by CMA-ES (pycma) on the
+    weights and biases of the best net recorded so far, its structure fixed, starting
+    from that net's own values. CMA-ES's nets are evaluated, charged and recorded as the
+    engine's (the same trials), so pruning follows as usual."""
     islands: int = 1
     """``population.islands``: the population split into this many islands, each selected
     on its own (1: one population)."""
@@ -155,6 +166,13 @@ class Ens3Settings:
     """'empty' (the thesis' start: no synapses) or 'direct': as NEAT's full_direct
     start, generation 0 is ``population_size`` seed nets, each with every input wired to
     every output and its own weights N(0, ``insert_synapse_sigma``) from the run seed."""
+
+    def __post_init__(self) -> None:
+        if self.parameter_optimizer not in PARAMETER_OPTIMIZERS:
+            raise ValueError(
+                f"unknown parameter_optimizer {self.parameter_optimizer!r}; expected one of "
+                + ", ".join(repr(name) for name in PARAMETER_OPTIMIZERS)
+            )
 
 
 def seed_nets(task: BenchTask, settings: Ens3Settings, seed: int) -> list[Net]:
@@ -256,6 +274,13 @@ def parameter_config(config: RunConfig, settings: Ens3Settings) -> RunConfig:
     return replace(config, mode="parameters")
 
 
+CMA_PHASE_STREAM = 8
+"""SeedSequence word of the CMA parameter phase's samples (apart from the engine's streams)."""
+
+CMA_PHASE_SIGMA = 0.3
+"""CMA-ES's initial step size in the parameter phase when ``parameter_sigma`` is 0."""
+
+
 def delayed_costs(settings: Ens3Settings) -> bool:
     """Whether the run starts without its size costs (switched on later)."""
     costs = settings.cost_neuron > 0 or settings.cost_synapse > 0
@@ -293,6 +318,8 @@ class BudgetedEvolution(Evolution):
         self.recorded: dict[tuple[int, int], float] = {}
         self.best: tuple[Individual, int] | None = None
         """The recorder's best net as (individual, generation of its evaluation)."""
+        self.cma: CmaPhase | None = None
+        """The CMA-ES parameter phase, once begun (``parameter_optimizer: cma``)."""
 
     def evaluate(
         self, population: list[Individual], config: RunConfig, generation: int
@@ -379,9 +406,19 @@ class BudgetedEvolution(Evolution):
                 self.parameters_only = True
                 self.state.config = parameter_config(self.state.config, settings)
                 self.event(f"generation {generation}: parameters only")
-                if settings.merge_islands and settings.islands > 1:
+                cma = settings.parameter_optimizer == "cma"
+                if (settings.merge_islands or cma) and settings.islands > 1:
                     self.merge_islands()
                     self.event(f"generation {generation}: islands merged")
+                if cma:
+                    self.cma = self.start_cma()
+                    self.event(
+                        f"generation {generation}: CMA-ES on individual {self.cma.parent}'s "
+                        f"{self.cma.layout.dimension} weights and biases"
+                    )
+        if self.cma is not None:
+            self.cma_step(generation)
+            return
         if settings.restart_after > 0 and generation > 0:
             best = self.since_restart
             if best > self.restart_best:
@@ -408,19 +445,65 @@ class BudgetedEvolution(Evolution):
         generation 0's make-up (:func:`evo.population.initial_population`) with new ids and
         this generation's variation streams."""
         state = self.state
-        config = state.config.at(generation)
         members = initial_population(
             state.seeds, state.config, generation=generation, first_id=state.next_id
         )
         state.next_id = max(ind.id for ind in members) + 1
+        self.adopt(members, generation)
+
+    def adopt(self, members: list[Individual], generation: int) -> list[Individual]:
+        """Evaluate ``members`` as generation ``generation``'s population, record and
+        checkpoint it (a generation made outside the engine's breeding); the evaluated."""
+        state = self.state
+        config = state.config.at(generation)
         population, evaluations = self.evaluate(members, config, generation)
         state.population = population
         state.generation = generation
         self.record(generation, config, evaluations, 0.0)
         self.store.save_checkpoint(state)
+        return population
+
+    def start_cma(self) -> CmaPhase:
+        """CMA-ES on the recorded best net's weights and biases (the population's best if
+        nothing is recorded yet), from that net's values."""
+        if self.best is not None:
+            parent = self.best[0]
+        else:
+            parent = max(self.state.population, key=lambda ind: ind.raw_fitness)
+        layout = FixedNet(parent.net)
+        seed = np.random.SeedSequence([self.state.config.seed, CMA_PHASE_STREAM])
+        sigma0 = self.settings.parameter_sigma or CMA_PHASE_SIGMA
+        search = CmaSearch(layout.dimension, layout.vector(), sigma0, np.random.default_rng(seed))
+        return CmaPhase(layout=layout, search=search, parent=parent.id)
+
+    def cma_step(self, generation: int) -> None:
+        """One CMA-ES generation as an engine generation: its samples are new individuals
+        (children of the tuned net), evaluated, recorded and checkpointed as any."""
+        phase, state = self.cma, self.state
+        assert phase is not None
+        vectors = phase.search.ask()
+        members = [
+            Individual(
+                id=state.next_id + k, net=phase.layout.net(x), parent=phase.parent, born=generation
+            )
+            for k, x in enumerate(vectors)
+        ]
+        state.next_id += len(members)
+        population = self.adopt(members, generation)
+        if len(population) == len(members):  # not cut short by the budget
+            phase.search.tell(vectors, [self.latest.get(ind.id, math.nan) for ind in members])
 
     def plot(self) -> None:
         """No fitness.png: the benchmark times the method, not the run directory's figure."""
+
+
+@dataclass(frozen=True)
+class CmaPhase:
+    """The CMA-ES parameter phase: the tuned net's layout, the search, the net's id."""
+
+    layout: FixedNet
+    search: CmaSearch
+    parent: int
 
 
 @dataclass(frozen=True)
