@@ -81,9 +81,7 @@ ENS3_VARIANTS = [
         name="ens3-islands-restart-prune",
     ),
     Ens3Method(
-        Ens3Settings(
-            islands=2, parameter_phase=0.4, parameter_optimizer="cma", prune_share=0.1
-        ),
+        Ens3Settings(islands=2, parameter_phase=0.4, parameter_optimizer="cma", prune_share=0.1),
         name="ens3-islands-cma-phase-prune",
     ),
 ]
