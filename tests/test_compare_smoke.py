@@ -468,3 +468,30 @@ def test_cma_phase_tunes_the_recorded_best_net_with_its_structure_fixed(monkeypa
 def test_an_unknown_parameter_optimizer_is_refused_by_name() -> None:
     with pytest.raises(ValueError, match="parameter_optimizer 'adam'.*'ens3', 'cma'"):
         Ens3Settings(parameter_optimizer="adam")
+
+
+def test_parameter_sigma_end_shrinks_the_steps_geometrically_over_the_phase(monkeypatch) -> None:
+    """parameter_sigma_end: constant sigmas before the phase; within it the weight sigma
+    falls from parameter_sigma towards the end value and the bias sigma by the same factor."""
+    seen = []
+    original = BudgetedEvolution.step
+
+    def step(self, generation):  # noqa: ANN001, ANN202
+        original(self, generation)
+        variation = self.state.config.variation
+        seen.append((self.parameters_only, variation.weight.sigma, variation.bias.sigma))
+
+    monkeypatch.setattr(BudgetedEvolution, "step", step)
+    settings = Ens3Settings(parameter_phase=0.6, parameter_sigma=0.4, parameter_sigma_end=0.05)
+    with Evaluator(1) as evaluator:
+        result = run_method(Ens3Method(settings), TASK, budget=300, seed=1, evaluator=evaluator)
+    before = [s for s in seen if not s[0]]
+    after = [s for s in seen if s[0]]
+    assert before and len(after) >= 3
+    assert {(w, b) for _, w, b in before} == {(settings.weight_sigma, settings.bias_sigma)}
+    weights = [w for _, w, _ in after]
+    assert weights[0] == pytest.approx(0.4, rel=0.15)
+    assert all(later < earlier for earlier, later in zip(weights, weights[1:], strict=False))
+    assert 0.05 <= weights[-1] < 0.1
+    assert all(b / settings.bias_sigma == pytest.approx(w / 0.4) for _, w, b in after)
+    assert result.trials_used == 300

@@ -147,6 +147,11 @@ class Ens3Settings:
     parameter_sigma: float = 0.0
     """If > 0: the weight sigma of the parameter phase (0: ``weight_sigma`` unchanged); with
     ``parameter_optimizer: cma`` CMA-ES's initial step size (0: 0.3)."""
+    parameter_sigma_end: float = 0.0
+    """If > 0 (with ``parameter_optimizer: ens3``): the weight sigma falls geometrically
+    over the parameter phase, from ``parameter_sigma`` (or ``weight_sigma``) to this, and
+    the bias sigma by the same factor: coarse steps first, fine ones last, as CMA-ES's
+    step size shrinks near an optimum. 0: constant."""
     parameter_optimizer: str = "ens3"
     """Who tunes the weights in the parameter phase: 'ens3' (the engine's parameters-only
     mode) or 'cma': a hybrid, ENS3's structure search followed by CMA-ES (pycma) on the
@@ -279,6 +284,19 @@ CMA_PHASE_STREAM = 8
 
 CMA_PHASE_SIGMA = 0.3
 """CMA-ES's initial step size in the parameter phase when ``parameter_sigma`` is 0."""
+
+
+def decayed_sigmas(config: RunConfig, settings: Ens3Settings, progress: float) -> RunConfig:
+    """``config`` with the parameter phase's sigmas at ``progress`` (0 to 1) of the phase
+    (see ``parameter_sigma_end``)."""
+    start = settings.parameter_sigma or settings.weight_sigma
+    factor = (settings.parameter_sigma_end / start) ** progress
+    variation = replace(
+        config.variation,
+        weight=replace(config.variation.weight, sigma=start * factor),
+        bias=replace(config.variation.bias, sigma=settings.bias_sigma * factor),
+    )
+    return replace(config, variation=variation)
 
 
 def delayed_costs(settings: Ens3Settings) -> bool:
@@ -419,6 +437,10 @@ class BudgetedEvolution(Evolution):
         if self.cma is not None:
             self.cma_step(generation)
             return
+        if self.parameters_only and settings.parameter_sigma_end > 0:
+            phase_end = (1.0 - settings.prune_share) * self.full_budget
+            progress = (used - structure_end) / max(1.0, phase_end - structure_end)
+            self.state.config = decayed_sigmas(self.state.config, settings, min(1.0, progress))
         if settings.restart_after > 0 and generation > 0:
             best = self.since_restart
             if best > self.restart_best:
