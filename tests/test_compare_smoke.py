@@ -84,6 +84,15 @@ ENS3_VARIANTS = [
         Ens3Settings(islands=2, parameter_phase=0.4, parameter_optimizer="cma", prune_share=0.1),
         name="ens3-islands-cma-phase-prune",
     ),
+    Ens3Method(
+        Ens3Settings(
+            parameter_phase=0.3,
+            parameter_optimizer="cma",
+            prune_share=0.2,
+            prune_before_tuning=True,
+        ),
+        name="ens3-grow-prune-tune",
+    ),
 ]
 
 
@@ -495,3 +504,44 @@ def test_parameter_sigma_end_shrinks_the_steps_geometrically_over_the_phase(monk
     assert 0.05 <= weights[-1] < 0.1
     assert all(b / settings.bias_sigma == pytest.approx(w / 0.4) for _, w, b in after)
     assert result.trials_used == 300
+
+
+def test_prune_before_tuning_tunes_the_pruned_net_and_reports_a_tuned_one(monkeypatch) -> None:
+    """Grow, prune, tune: the best net is pruned when the structural search ends, CMA-ES
+    samples only the pruned structure, and the run reports a net of that structure with
+    its own recorded fitness (no pruning at the end); the budget is used exactly."""
+    chosen = []
+    original = BudgetedEvolution.net_to_tune
+
+    def net_to_tune(self):  # noqa: ANN001, ANN202
+        best = self.best[0].net
+        net, parent = original(self)
+        chosen.append((best, net))
+        return net, parent
+
+    monkeypatch.setattr(BudgetedEvolution, "net_to_tune", net_to_tune)
+    settings = Ens3Settings(
+        parameter_phase=0.4,
+        prune_share=0.2,
+        prune_tolerance=0.2,
+        parameter_optimizer="cma",
+        prune_before_tuning=True,
+    )
+    with Evaluator(1) as evaluator:
+        result = run_method(Ens3Method(settings), TASK, budget=240, seed=4, evaluator=evaluator)
+    assert len(chosen) == 1
+    best, pruned = chosen[0]
+    assert sum(pruned.size) < sum(best.size), "a tolerance of 20 % removes something"
+    assert (result.hidden, result.synapses) == pruned.size
+    assert any(
+        (e.fitness, e.hidden, e.synapses) == (result.best_fitness, *pruned.size)
+        for e in result.evaluations
+    )
+    tail = result.evaluations[-5:]  # CMA-ES's last samples: the pruned structure only
+    assert all((e.hidden, e.synapses) == pruned.size for e in tail)
+    assert result.trials_used == 240
+
+
+def test_prune_before_tuning_without_cma_or_pruning_is_refused() -> None:
+    with pytest.raises(ValueError, match="prune_before_tuning needs parameter_optimizer 'cma'"):
+        Ens3Settings(prune_before_tuning=True, prune_share=0.1, parameter_phase=0.3)

@@ -152,6 +152,12 @@ class Ens3Settings:
     over the parameter phase, from ``parameter_sigma`` (or ``weight_sigma``) to this, and
     the bias sigma by the same factor: coarse steps first, fine ones last, as CMA-ES's
     step size shrinks near an optimum. 0: constant."""
+    prune_before_tuning: bool = False
+    """With ``parameter_optimizer: cma`` and ``prune_share``: grow, prune, tune. When the
+    structural search ends, the best net recorded is pruned at once (at most
+    ``prune_share`` of the budget, tolerance ``prune_tolerance``) and CMA-ES tunes the
+    pruned net for the rest of the budget; the run reports the best tuned net (or the
+    pruned net, if no sample beat it) with its own fitness. There is no pruning at the end."""
     parameter_optimizer: str = "ens3"
     """Who tunes the weights in the parameter phase: 'ens3' (the engine's parameters-only
     mode) or 'cma': a hybrid, ENS3's structure search followed by CMA-ES (pycma) on the
@@ -177,6 +183,13 @@ class Ens3Settings:
             raise ValueError(
                 f"unknown parameter_optimizer {self.parameter_optimizer!r}; expected one of "
                 + ", ".join(repr(name) for name in PARAMETER_OPTIMIZERS)
+            )
+        if self.prune_before_tuning and not (
+            self.parameter_optimizer == "cma" and self.prune_share > 0 and self.parameter_phase > 0
+        ):
+            raise ValueError(
+                "prune_before_tuning needs parameter_optimizer 'cma', prune_share > 0 and "
+                "parameter_phase > 0"
             )
 
 
@@ -338,6 +351,9 @@ class BudgetedEvolution(Evolution):
         """The recorder's best net as (individual, generation of its evaluation)."""
         self.cma: CmaPhase | None = None
         """The CMA-ES parameter phase, once begun (``parameter_optimizer: cma``)."""
+        self.tuned: tuple[Net, float] | None = None
+        """The best net of the tuning (and the pruned net it started from) with its fitness
+        (``prune_before_tuning``)."""
 
     def evaluate(
         self, population: list[Individual], config: RunConfig, generation: int
@@ -429,7 +445,7 @@ class BudgetedEvolution(Evolution):
                     self.merge_islands()
                     self.event(f"generation {generation}: islands merged")
                 if cma:
-                    self.cma = self.start_cma()
+                    self.cma = self.start_cma(*self.net_to_tune())
                     self.event(
                         f"generation {generation}: CMA-ES on individual {self.cma.parent}'s "
                         f"{self.cma.layout.dimension} weights and biases"
@@ -485,18 +501,33 @@ class BudgetedEvolution(Evolution):
         self.store.save_checkpoint(state)
         return population
 
-    def start_cma(self) -> CmaPhase:
-        """CMA-ES on the recorded best net's weights and biases (the population's best if
-        nothing is recorded yet), from that net's values."""
-        if self.best is not None:
-            parent = self.best[0]
-        else:
+    def net_to_tune(self) -> tuple[Net, int]:
+        """The net the CMA-ES phase tunes and its individual's id: the recorded best (the
+        population's best if nothing is recorded yet), pruned first with
+        ``prune_before_tuning`` (pruning charged to at most ``prune_share`` of the budget)."""
+        if self.best is None:
             parent = max(self.state.population, key=lambda ind: ind.raw_fitness)
-        layout = FixedNet(parent.net)
+            return parent.net, parent.id
+        parent = self.best[0]
+        if not self.settings.prune_before_tuning:
+            return parent.net, parent.id
+        budget = self.scorer.budget
+        limit = budget.limit
+        budget.limit = min(limit, budget.used + round(self.settings.prune_share * self.full_budget))
+        result = self.prune_recorded_best()
+        budget.limit = limit
+        assert result is not None
+        self.tuned = (result.net, result.fitness)
+        self.event(f"pruned individual {parent.id} for the tuning: {result.summary()}")
+        return result.net, parent.id
+
+    def start_cma(self, net: Net, parent: int) -> CmaPhase:
+        """CMA-ES on ``net``'s weights and biases, from that net's values."""
+        layout = FixedNet(net)
         seed = np.random.SeedSequence([self.state.config.seed, CMA_PHASE_STREAM])
         sigma0 = self.settings.parameter_sigma or CMA_PHASE_SIGMA
         search = CmaSearch(layout.dimension, layout.vector(), sigma0, np.random.default_rng(seed))
-        return CmaPhase(layout=layout, search=search, parent=parent.id)
+        return CmaPhase(layout=layout, search=search, parent=parent)
 
     def cma_step(self, generation: int) -> None:
         """One CMA-ES generation as an engine generation: its samples are new individuals
@@ -512,8 +543,13 @@ class BudgetedEvolution(Evolution):
         ]
         state.next_id += len(members)
         population = self.adopt(members, generation)
+        values = [self.latest.get(ind.id, math.nan) for ind in members]
+        if self.tuned is not None:
+            for ind, value in zip(members, values, strict=True):
+                if math.isfinite(value) and value > self.tuned[1]:
+                    self.tuned = (ind.net, value)
         if len(population) == len(members):  # not cut short by the budget
-            phase.search.tell(vectors, [self.latest.get(ind.id, math.nan) for ind in members])
+            phase.search.tell(vectors, values)
 
     def plot(self) -> None:
         """No fitness.png: the benchmark times the method, not the run directory's figure."""
@@ -566,7 +602,8 @@ class Ens3Method:
                 settings=self.options,
             )
             full = scorer.budget.limit
-            cap = int(round(self.options.prune_share * full))
+            prune_at_end = self.options.prune_share > 0 and not self.options.prune_before_tuning
+            cap = int(round(self.options.prune_share * full)) if prune_at_end else 0
             generation = 0
             while True:
                 # evolution stops where pruning's reserve begins: what pruning the best net
@@ -581,5 +618,7 @@ class Ens3Method:
                 evolution.step(generation)
                 generation += 1
             scorer.budget.limit = full
-            if self.options.prune_share > 0:
+            if prune_at_end:
                 evolution.prune_recorded_best()
+            elif evolution.tuned is not None:
+                scorer.recorder.settle(*evolution.tuned)
