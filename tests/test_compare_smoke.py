@@ -442,9 +442,10 @@ def test_cma_phase_tunes_the_recorded_best_net_with_its_structure_fixed(monkeypa
     starts, samples = [], []
     original_start, original_step = BudgetedEvolution.start_cma, BudgetedEvolution.cma_step
 
-    def start_cma(self):  # noqa: ANN001, ANN202
-        starts.append(self.best[0].net)
-        return original_start(self)
+    def start_cma(self, net, parent):  # noqa: ANN001, ANN202
+        assert net is self.best[0].net, "without prune_before_tuning: the recorded best"
+        starts.append(net)
+        return original_start(self, net, parent)
 
     def cma_step(self, generation):  # noqa: ANN001, ANN202
         original_step(self, generation)
