@@ -7,8 +7,10 @@ every evaluation to the benchmark's recorder (the engine's raw fitness, without 
 costs, like every other method's), switches the size costs on when
 ``cost_start`` / ``cost_plateau`` say so, restarts a stalled population
 (``restart_after``), switches to the engine's parameters-only mode for the last
-``parameter_phase`` of the budget before pruning and, with ``prune_share``, ends by pruning
-the best net seen (:mod:`evo.prune`) and reporting the pruned net. Whether survivors are
+``parameter_phase`` of the budget before pruning (or, with ``parameter_optimizer: cma``,
+hands the best net's weights to CMA-ES: a hybrid) and, with ``prune_share``, ends by
+pruning the best net seen (:mod:`evo.prune`) and reporting the pruned net
+(``prune_before_tuning``: prunes before the tuning instead). Whether survivors are
 evaluated again is the engine's ``population.reevaluate``, and whether the population is
 split into islands its ``population.islands``; every trial run is charged to the budget.
 
