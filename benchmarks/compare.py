@@ -51,6 +51,7 @@ COLORS = {
     "ens3-relcost-phase": "tab:olive",
     "ens3-islands-phase": "tab:cyan",
     "ens3-islands-merge": "tab:gray",
+    "ens3-grow-prune-tune": "black",
     "neat": "tab:blue",
     "cma": "tab:green",
 }
@@ -87,6 +88,15 @@ ENS3_ISLANDS_MERGE = {**ENS3_ISLANDS_PHASE, "merge_islands": True}
 """ens3-islands-merge: ens3-islands-phase whose islands become one population when the
 parameter phase begins, so the tuning goes to the best structures of either island
 (S7-phase-isl2-i10-merge on the tuning seeds)."""
+ENS3_GROW_PRUNE_TUNE = {
+    **ENS3_ISLANDS_PHASE,
+    "parameter_optimizer": "cma",
+    "prune_before_tuning": True,
+}
+"""ens3-grow-prune-tune, a hybrid: ens3-islands-phase's structural search (60 % of the
+budget), then its best net pruned (at most 10 %), then CMA-ES tuning the pruned net's
+weights and biases for the rest; it reports the best tuned net (S8-isl-gpt-tol04 on the
+tuning seeds)."""
 ENS3_SETTINGS: dict[str, dict[str, Any]] = {
     "ens3": {},
     "ens3-cost": ENS3_COST,
@@ -96,6 +106,7 @@ ENS3_SETTINGS: dict[str, dict[str, Any]] = {
     "ens3-relcost-phase": ENS3_RELCOST_PHASE,
     "ens3-islands-phase": ENS3_ISLANDS_PHASE,
     "ens3-islands-merge": ENS3_ISLANDS_MERGE,
+    "ens3-grow-prune-tune": ENS3_GROW_PRUNE_TUNE,
 }
 """Each ENS3 variant's settings that differ from :class:`Ens3Settings`' defaults."""
 ENS3_VARIANTS = tuple(ENS3_SETTINGS)
