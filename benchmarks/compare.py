@@ -294,7 +294,13 @@ def verdict(rows: list[dict[str, Any]], variant: str = "ens3") -> str:
             f" -> {'met' if size_ok else 'NOT met'}"
         )
     goal = "goal met" if fit_ok and size_ok else "goal NOT met"
-    return f"**{variant}: {goal}**: " + "; ".join(parts) + "."
+    kind = " (a hybrid: CMA-ES tunes the weights of ENS3's net)" if is_hybrid(variant) else ""
+    return f"**{variant}: {goal}**{kind}: " + "; ".join(parts) + "."
+
+
+def is_hybrid(variant: str) -> bool:
+    """Whether an ENS3 variant hands its weights to CMA-ES (``parameter_optimizer: cma``)."""
+    return ENS3_SETTINGS.get(variant, {}).get("parameter_optimizer") == "cma"
 
 
 def _or_low(value: float) -> float:

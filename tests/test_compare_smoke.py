@@ -209,6 +209,9 @@ def test_verdict_fails_the_goal_when_ens3_fits_better_but_its_net_is_larger() ->
     assert "best peer (cma)" in text and "-> met" in text and "-> NOT met" in text
     rows[0] = row("ens3", 2.0, 1, 10)
     assert "goal met" in compare.verdict(rows)
+    assert "hybrid" not in compare.verdict(rows)
+    rows[0] = row("ens3-grow-prune-tune", 2.0, 1, 10)
+    assert "(a hybrid: CMA-ES tunes" in compare.verdict(rows, "ens3-grow-prune-tune")
 
 
 def test_direct_seed_wires_every_input_to_every_output_from_the_run_seed() -> None:
