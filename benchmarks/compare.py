@@ -52,6 +52,7 @@ COLORS = {
     "ens3-islands-phase": "tab:cyan",
     "ens3-islands-merge": "tab:gray",
     "ens3-grow-prune-tune": "black",
+    "ens3-grow-prune20-tune": "gold",
     "neat": "tab:blue",
     "cma": "tab:green",
 }
@@ -97,6 +98,14 @@ ENS3_GROW_PRUNE_TUNE = {
 budget), then its best net pruned (at most 10 %), then CMA-ES tuning the pruned net's
 weights and biases for the rest; it reports the best tuned net (S8-isl-gpt-tol04 on the
 tuning seeds)."""
+ENS3_GROW_PRUNE20_TUNE = {
+    **ENS3_GROW_PRUNE_TUNE,
+    "parameter_phase": 0.4,
+    "prune_tolerance": 0.2,
+}
+"""ens3-grow-prune20-tune, a hybrid: ens3-grow-prune-tune with a coarse pruning (each
+removal may cost up to 20 % of the fitness) and a longer tuning (40 % of the budget) that
+wins the fitness back, for smaller nets (S8-isl-gpt-p40-tol20 on the tuning seeds)."""
 ENS3_SETTINGS: dict[str, dict[str, Any]] = {
     "ens3": {},
     "ens3-cost": ENS3_COST,
@@ -107,6 +116,7 @@ ENS3_SETTINGS: dict[str, dict[str, Any]] = {
     "ens3-islands-phase": ENS3_ISLANDS_PHASE,
     "ens3-islands-merge": ENS3_ISLANDS_MERGE,
     "ens3-grow-prune-tune": ENS3_GROW_PRUNE_TUNE,
+    "ens3-grow-prune20-tune": ENS3_GROW_PRUNE20_TUNE,
 }
 """Each ENS3 variant's settings that differ from :class:`Ens3Settings`' defaults."""
 ENS3_VARIANTS = tuple(ENS3_SETTINGS)
