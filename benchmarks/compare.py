@@ -422,9 +422,13 @@ def plot_curves(results: list[RunResult], budgets: dict[str, int], path: Path) -
     import matplotlib.pyplot as plt
 
     tasks = [t for t in budgets if any(r.task == t for r in results)]
-    figure, axes = plt.subplots(1, max(1, len(tasks)), figsize=(4.2 * max(1, len(tasks)), 3.2))
-    axes = np.atleast_1d(axes)
-    for axis, task in zip(axes, tasks, strict=False):
+    count = max(1, len(tasks))
+    figure, axes = plt.subplots(1, count, figsize=(4.6 * count + 2.0, 3.6), squeeze=False)
+    labels: dict[str, Any] = {}
+    for axis, task in zip(axes[0], tasks, strict=False):
+        seeds = sorted({sum(r.method == m for r in results if r.task == task) for m in METHODS})
+        seeds = [n for n in seeds if n > 0]
+        counts = f"{seeds[0]}" if len(seeds) == 1 else f"{seeds[0]}-{seeds[-1]}"
         for method in METHODS:
             color = COLORS[method]
             runs = [r for r in results if r.task == task and r.method == method]
@@ -437,15 +441,26 @@ def plot_curves(results: list[RunResult], budgets: dict[str, int], path: Path) -
                 with warnings.catch_warnings():
                     warnings.simplefilter("ignore", RuntimeWarning)
                     q1, median, q3 = np.nanpercentile(values, [25, 50, 75], axis=0)
-            axis.plot(grid, median, color=color, label=f"{method} (n={len(runs)})")
-            axis.fill_between(grid, q1, q3, color=color, alpha=0.2, linewidth=0)
-        axis.set_title(task, fontsize=10)
+            # the peers stand out (thick), hybrids are dashed; bands faint, there are many
+            (line,) = axis.plot(
+                grid,
+                median,
+                color=color,
+                linewidth=2.4 if method in PEERS else 1.3,
+                linestyle="--" if is_hybrid(method) else "-",
+            )
+            axis.fill_between(grid, q1, q3, color=color, alpha=0.08, linewidth=0)
+            labels.setdefault(method, line)
+        axis.set_title(f"{task} ({counts} seeds per method)", fontsize=10)
         axis.set_xlabel("trials used")
-        axis.set_ylabel("best fitness so far")
+        axis.set_ylabel("best fitness so far (median, quartile band)")
         axis.grid(alpha=0.3)
-        axis.legend(fontsize=8)
-    figure.tight_layout()
-    figure.savefig(path, dpi=80)
+    ordered = [m for m in METHODS if m in labels]
+    figure.legend(
+        [labels[m] for m in ordered], ordered, loc="center right", fontsize=8, frameon=False
+    )
+    figure.tight_layout(rect=(0.0, 0.0, 1.0 - 2.0 / figure.get_figwidth(), 1.0))
+    figure.savefig(path, dpi=90)
     plt.close(figure)
 
 
