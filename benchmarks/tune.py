@@ -39,14 +39,22 @@ def parse_settings(pairs: list[str]) -> dict[str, object]:
         if key not in types:
             raise SystemExit(f"tune: unknown ENS3 setting {key!r}; known: {', '.join(types)}")
         default = getattr(defaults, key)
-        if isinstance(default, bool):
-            out[key] = text.lower() in ("1", "true", "yes")
-        elif isinstance(default, int):
-            out[key] = int(text)
-        elif isinstance(default, float):
-            out[key] = float(text)
-        else:
-            out[key] = text
+        try:
+            if isinstance(default, bool):
+                out[key] = text.lower() in ("1", "true", "yes")
+            elif isinstance(default, int):
+                out[key] = int(text)
+            elif isinstance(default, float):
+                out[key] = float(text)
+            else:
+                out[key] = text
+        except ValueError:
+            kind = "an integer" if isinstance(default, int) else "a number"
+            raise SystemExit(f"tune: setting {key}={text!r}: expected {kind}") from None
+    try:
+        Ens3Settings(**out)
+    except ValueError as error:
+        raise SystemExit(f"tune: {error}") from None
     return out
 
 

@@ -478,9 +478,33 @@ def test_cma_phase_tunes_the_recorded_best_net_with_its_structure_fixed(monkeypa
     assert result.best_fitness == max(e.fitness for e in result.evaluations)
 
 
-def test_an_unknown_parameter_optimizer_is_refused_by_name() -> None:
-    with pytest.raises(ValueError, match="parameter_optimizer 'adam'.*'ens3', 'cma'"):
-        Ens3Settings(parameter_optimizer="adam")
+@pytest.mark.parametrize(
+    ("settings", "message"),
+    [
+        ({"parameter_optimizer": "adam"}, "parameter_optimizer 'adam'.*'ens3', 'cma'"),
+        ({"parameter_optimizer": "cma"}, "'cma' needs parameter_phase > 0"),
+        (
+            {"parameter_optimizer": "cma", "parameter_phase": 0.3, "parameter_sigma_end": 0.1},
+            "parameter_sigma_end applies to parameter_optimizer 'ens3' only",
+        ),
+    ],
+)
+def test_parameter_phase_settings_that_would_do_nothing_are_refused(settings, message) -> None:
+    with pytest.raises(ValueError, match=message):
+        Ens3Settings(**settings)
+
+
+def test_tune_names_a_bad_setting_and_what_it_expected() -> None:
+    from benchmarks import tune
+
+    with pytest.raises(SystemExit, match="islands='two': expected an integer"):
+        tune.parse_settings(["islands=two"])
+    with pytest.raises(SystemExit, match="tune: parameter_optimizer 'cma' needs parameter_phase"):
+        tune.parse_settings(["parameter_optimizer=cma"])
+    assert tune.parse_settings(["islands=2", "merge_islands=yes"]) == {
+        "islands": 2,
+        "merge_islands": True,
+    }
 
 
 def test_parameter_sigma_end_shrinks_the_steps_geometrically_over_the_phase(monkeypatch) -> None:

@@ -59,6 +59,12 @@ from nets.seeds.basic import empty
 DIRECT_SEED_STREAM = 7
 """SeedSequence word of the 'direct' seed net's weights (apart from the engine's streams)."""
 
+CMA_PHASE_STREAM = 8
+"""SeedSequence word of the CMA parameter phase's samples (apart from the engine's streams)."""
+
+CMA_PHASE_SIGMA = 0.3
+"""CMA-ES's initial step size in the parameter phase when ``parameter_sigma`` is 0."""
+
 PARAMETER_OPTIMIZERS = ("ens3", "cma")
 """Values of ``Ens3Settings.parameter_optimizer``."""
 
@@ -186,6 +192,10 @@ class Ens3Settings:
                 f"unknown parameter_optimizer {self.parameter_optimizer!r}; expected one of "
                 + ", ".join(repr(name) for name in PARAMETER_OPTIMIZERS)
             )
+        if self.parameter_optimizer == "cma" and self.parameter_phase <= 0:
+            raise ValueError("parameter_optimizer 'cma' needs parameter_phase > 0")
+        if self.parameter_sigma_end > 0 and self.parameter_optimizer != "ens3":
+            raise ValueError("parameter_sigma_end applies to parameter_optimizer 'ens3' only")
         if self.prune_before_tuning and not (
             self.parameter_optimizer == "cma" and self.prune_share > 0 and self.parameter_phase > 0
         ):
@@ -292,13 +302,6 @@ def parameter_config(config: RunConfig, settings: Ens3Settings) -> RunConfig:
         weight = replace(config.variation.weight, sigma=settings.parameter_sigma)
         config = replace(config, variation=replace(config.variation, weight=weight))
     return replace(config, mode="parameters")
-
-
-CMA_PHASE_STREAM = 8
-"""SeedSequence word of the CMA parameter phase's samples (apart from the engine's streams)."""
-
-CMA_PHASE_SIGMA = 0.3
-"""CMA-ES's initial step size in the parameter phase when ``parameter_sigma`` is 0."""
 
 
 def decayed_sigmas(config: RunConfig, settings: Ens3Settings, progress: float) -> RunConfig:
