@@ -356,9 +356,6 @@ class BudgetedEvolution(Evolution):
         """The recorder's best net as (individual, generation of its evaluation)."""
         self.cma: CmaPhase | None = None
         """The CMA-ES parameter phase, once begun (``parameter_optimizer: cma``)."""
-        self.tuned: tuple[Net, float] | None = None
-        """The best net of the tuning (and the pruned net it started from) with its fitness
-        (``prune_before_tuning``)."""
 
     def evaluate(
         self, population: list[Individual], config: RunConfig, generation: int
@@ -519,10 +516,11 @@ class BudgetedEvolution(Evolution):
         budget = self.scorer.budget
         limit = budget.limit
         budget.limit = min(limit, budget.used + round(self.settings.prune_share * self.full_budget))
+        # the recorder is settled on the pruned net, and only the tuning's samples follow, so
+        # the run's result is the best of those and the pruned net (see prune_before_tuning)
         result = self.prune_recorded_best()
         budget.limit = limit
         assert result is not None
-        self.tuned = (result.net, result.fitness)
         self.event(f"pruned individual {parent.id} for the tuning: {result.summary()}")
         return result.net, parent.id
 
@@ -548,13 +546,8 @@ class BudgetedEvolution(Evolution):
         ]
         state.next_id += len(members)
         population = self.adopt(members, generation)
-        values = [self.latest.get(ind.id, math.nan) for ind in members]
-        if self.tuned is not None:
-            for ind, value in zip(members, values, strict=True):
-                if math.isfinite(value) and value > self.tuned[1]:
-                    self.tuned = (ind.net, value)
         if len(population) == len(members):  # not cut short by the budget
-            phase.search.tell(vectors, values)
+            phase.search.tell(vectors, [self.latest.get(ind.id, math.nan) for ind in members])
 
     def plot(self) -> None:
         """No fitness.png: the benchmark times the method, not the run directory's figure."""
@@ -625,5 +618,3 @@ class Ens3Method:
             scorer.budget.limit = full
             if prune_at_end:
                 evolution.prune_recorded_best()
-            elif evolution.tuned is not None:
-                scorer.recorder.settle(*evolution.tuned)
