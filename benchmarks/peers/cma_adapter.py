@@ -97,7 +97,6 @@ class CmaSearch:
 
     def __init__(
         self,
-        dimension: int,
         mean: np.ndarray,
         sigma0: float,
         rng: np.random.Generator,
@@ -117,7 +116,6 @@ class CmaSearch:
             self.options["popsize"] = popsize
         self.sigma0 = sigma0
         self.best_value, self.best_vector = -math.inf, np.asarray(mean, dtype=float)
-        self.restarts = 0
         self.strategy = self._start(self.best_vector)
 
     def _start(self, mean: np.ndarray) -> Any:
@@ -128,7 +126,6 @@ class CmaSearch:
     def ask(self) -> list[np.ndarray]:
         """This generation's vectors (after a restart if pycma has stopped)."""
         if self.strategy.stop():
-            self.restarts += 1
             self.strategy = self._start(self.best_vector)
         return self.strategy.ask()
 
@@ -157,7 +154,6 @@ class CmaMethod:
     def run(self, task: BenchTask, scorer: Scorer, seed: np.random.SeedSequence) -> None:
         layout = FixedNet.for_world(task.world, self.options.hidden)
         search = CmaSearch(
-            layout.dimension,
             np.zeros(layout.dimension),
             self.options.sigma0,
             np.random.default_rng(seed),

@@ -297,18 +297,18 @@ def full_costs(settings: Ens3Settings, scale: float = 1.0) -> Cost:
 
 
 def parameter_config(config: RunConfig, settings: Ens3Settings) -> RunConfig:
-    """``config`` in the engine's parameters-only mode (see ``parameter_phase``)."""
-    if settings.parameter_sigma > 0:
-        weight = replace(config.variation.weight, sigma=settings.parameter_sigma)
-        config = replace(config, variation=replace(config.variation, weight=weight))
-    return replace(config, mode="parameters")
+    """``config`` in the engine's parameters-only mode (see ``parameter_phase``), with the
+    phase's sigmas at its start."""
+    return replace(phase_sigmas(config, settings, 0.0), mode="parameters")
 
 
-def decayed_sigmas(config: RunConfig, settings: Ens3Settings, progress: float) -> RunConfig:
-    """``config`` with the parameter phase's sigmas at ``progress`` (0 to 1) of the phase
-    (see ``parameter_sigma_end``)."""
+def phase_sigmas(config: RunConfig, settings: Ens3Settings, progress: float) -> RunConfig:
+    """``config`` with the parameter phase's sigmas at ``progress`` (0 to 1) of the phase:
+    weight sigma ``parameter_sigma`` (or ``weight_sigma``) and bias sigma ``bias_sigma``,
+    both falling towards ``parameter_sigma_end`` if it is set (constant otherwise)."""
     start = settings.parameter_sigma or settings.weight_sigma
-    factor = (settings.parameter_sigma_end / start) ** progress
+    end = settings.parameter_sigma_end or start
+    factor = (end / start) ** progress
     variation = replace(
         config.variation,
         weight=replace(config.variation.weight, sigma=start * factor),
@@ -458,7 +458,7 @@ class BudgetedEvolution(Evolution):
         if self.parameters_only and settings.parameter_sigma_end > 0:
             phase_end = (1.0 - settings.prune_share) * self.full_budget
             progress = (used - structure_end) / max(1.0, phase_end - structure_end)
-            self.state.config = decayed_sigmas(self.state.config, settings, min(1.0, progress))
+            self.state.config = phase_sigmas(self.state.config, settings, min(1.0, progress))
         if settings.restart_after > 0 and generation > 0:
             best = self.since_restart
             if best > self.restart_best:
@@ -529,7 +529,7 @@ class BudgetedEvolution(Evolution):
         layout = FixedNet(net)
         seed = np.random.SeedSequence([self.state.config.seed, CMA_PHASE_STREAM])
         sigma0 = self.settings.parameter_sigma or CMA_PHASE_SIGMA
-        search = CmaSearch(layout.dimension, layout.vector(), sigma0, np.random.default_rng(seed))
+        search = CmaSearch(layout.vector(), sigma0, np.random.default_rng(seed))
         return CmaPhase(layout=layout, search=search, parent=parent)
 
     def cma_step(self, generation: int) -> None:
