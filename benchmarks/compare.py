@@ -39,6 +39,7 @@ if str(ROOT) not in sys.path:
 import numpy as np  # noqa: E402
 
 from benchmarks.peers.common import TASKS, Evaluation, RunResult  # noqa: E402
+from benchmarks.stats import compare_medians  # noqa: E402
 
 DEFAULT_METHODS = ("ens3", "neat", "cma")
 PEERS = ("neat", "cma")
@@ -262,6 +263,8 @@ def method_rows(task: str, runs: list[RunResult], budget: int) -> list[dict[str,
                 "method": method,
                 "seeds": len(mine),
                 "best": quartiles([r.best_fitness for r in mine]),
+                "best_values": [r.best_fitness for r in mine],
+                "size_values": [float(r.hidden + r.synapses) for r in mine],
                 "retest": quartiles([r.retest_fitness for r in mine]),
                 "quarter": at[0.25],
                 "half": at[0.5],
@@ -278,7 +281,9 @@ def verdict(rows: list[dict[str, Any]], variant: str = "ens3") -> str:
     """Whether an ENS3 variant met the issue's goal on a task, in one sentence.
 
     Goal: median best fitness at the budget at least the best peer's, and a smaller median
-    best net (hidden neurons + synapses) than NEAT's. The re-test medians are quoted too.
+    best net (hidden neurons + synapses) than NEAT's. The re-test medians are quoted too,
+    and, where the rows hold per-seed values, each difference with its 95 % bootstrap
+    interval and A12 (:mod:`benchmarks.stats`), so that a "met" by a hair reads as a tie.
     """
     by = {row["method"]: row for row in rows}
     peers = {m: by[m] for m in PEERS if m in by}
@@ -290,8 +295,9 @@ def verdict(rows: list[dict[str, Any]], variant: str = "ens3") -> str:
     fit_ok = mine["best"][0] >= peers[best_peer]["best"][0]
     parts = [
         f"fitness {fmt(mine['best'][0])} vs best peer ({best_peer}) "
-        f"{fmt(peers[best_peer]['best'][0])} -> {'met' if fit_ok else 'NOT met'} "
-        f"(re-test {fmt(mine['retest'][0])} vs the best peer's, {retest_peer}, "
+        f"{fmt(peers[best_peer]['best'][0])} -> {'met' if fit_ok else 'NOT met'}"
+        + seed_noise(mine, peers[best_peer], "best_values", 3)
+        + f" (re-test {fmt(mine['retest'][0])} vs the best peer's, {retest_peer}, "
         f"{fmt(peers[retest_peer]['retest'][0])})"
     ]
     size_ok = True
@@ -302,10 +308,24 @@ def verdict(rows: list[dict[str, Any]], variant: str = "ens3") -> str:
         parts.append(
             f"size {fmt(my_size, 1)} neurons+synapses vs NEAT {fmt(neat_size, 1)}"
             f" -> {'met' if size_ok else 'NOT met'}"
+            + seed_noise(mine, by["neat"], "size_values", 1)
         )
     goal = "goal met" if fit_ok and size_ok else "goal NOT met"
     kind = " (a hybrid: CMA-ES tunes the weights of ENS3's net)" if is_hybrid(variant) else ""
     return f"**{variant}: {goal}**{kind}: " + "; ".join(parts) + "."
+
+
+def seed_noise(mine: dict[str, Any], other: dict[str, Any], key: str, digits: int) -> str:
+    """', difference +0.006 [-0.081, +0.094], A12 0.52: within seed noise' for two rows'
+    per-seed ``key`` values (95 % bootstrap interval of the difference of medians), or ''
+    where a row has no per-seed values."""
+    if key not in mine or key not in other:
+        return ""
+    comparison = compare_medians(mine[key], other[key])
+    if not math.isfinite(comparison.difference):
+        return ""
+    judged = "clear" if comparison.clear else "within seed noise"
+    return f", difference {comparison.describe(digits)}: {judged}"
 
 
 def is_hybrid(variant: str) -> bool:
@@ -370,7 +390,11 @@ def markdown(
         "net reached (for the variants that prune, `prune_share` > 0: the pruned net's own "
         "fitness, which may be lower); *re-test* is that net's mean fitness on 3 held-out "
         "trial sets (the same for every method, not counted in the budget) - the honest "
-        "number, since *best* is a maximum over noisy evaluations. Net size is that net's.",
+        "number, since *best* is a maximum over noisy evaluations. Net size is that net's. "
+        "Each verdict gives the difference of medians to the peer with its 95 % bootstrap "
+        "interval over seeds and Vargha-Delaney A12 (the chance that a seed of the variant "
+        "scores higher, or has the larger net, than a seed of the peer; 0.5: no difference); "
+        "*clear* where the interval excludes zero, *within seed noise* where it does not.",
         "",
         f"![best fitness against trials used]({plot})",
         "",

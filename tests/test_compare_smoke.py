@@ -17,7 +17,7 @@ sys.path.insert(0, str(ROOT))
 pytest.importorskip("neat")
 pytest.importorskip("cma")
 
-from benchmarks import compare  # noqa: E402
+from benchmarks import compare, stats  # noqa: E402
 from benchmarks.peers.cma_adapter import CmaMethod, CmaSettings, FixedNet  # noqa: E402
 from benchmarks.peers.common import TASKS, run_method  # noqa: E402
 from benchmarks.peers.ens3_adapter import (  # noqa: E402
@@ -573,3 +573,42 @@ def test_prune_before_tuning_tunes_the_pruned_net_and_reports_a_tuned_one(monkey
 def test_prune_before_tuning_without_cma_or_pruning_is_refused() -> None:
     with pytest.raises(ValueError, match="prune_before_tuning needs parameter_optimizer 'cma'"):
         Ens3Settings(prune_before_tuning=True, prune_share=0.1, parameter_phase=0.3)
+
+
+def test_a12_is_the_chance_that_one_seed_beats_the_other() -> None:
+    assert stats.a12([1.0, 2.0], [1.0, 2.0]) == 0.5
+    assert stats.a12([3.0, 4.0], [1.0, 2.0]) == 1.0
+    assert stats.a12([1.0, 3.0], [2.0]) == 0.5
+    assert stats.a12([0.0], [1.0]) == 0.0
+
+
+def test_bootstrap_tells_separated_seeds_apart_and_not_overlapping_ones() -> None:
+    rng = np.random.default_rng(3)
+    low, high = list(rng.normal(1.0, 0.1, 15)), list(rng.normal(1.5, 0.1, 15))
+    apart = stats.compare_medians(high, low)
+    assert apart.clear and apart.low > 0.3 and apart.a12 > 0.95
+    assert apart.low <= apart.difference <= apart.high
+    same = stats.compare_medians(low, list(rng.normal(1.0, 0.1, 15)))
+    assert not same.clear and same.low < 0 < same.high
+    assert stats.compare_medians(high, low) == apart  # a fixed bootstrap seed
+
+
+def test_verdict_calls_a_met_by_a_hair_a_tie_within_seed_noise() -> None:
+    def row(method: str, values: list[float], size: float) -> dict:
+        return {
+            "method": method,
+            "best": (float(np.median(values)), 0.0, 0.0),
+            "retest": (float(np.median(values)), 0.0, 0.0),
+            "hidden": (0.0, 0.0, 0.0),
+            "synapses": (size, 0.0, 0.0),
+            "best_values": values,
+            "size_values": [size] * len(values),
+        }
+
+    spread = [0.6, 0.9, 1.0, 1.1, 1.2, 1.3, 1.5]
+    rows = [row("ens3", [v + 0.01 for v in spread], 10.0), row("cma", spread, 40.0)]
+    text = compare.verdict(rows + [row("neat", [0.5] * 7, 13.0)])
+    assert "-> met, difference +0.010" in text and "within seed noise" in text
+    assert "size 10.0 neurons+synapses vs NEAT 13.0 -> met, difference -3.0" in text
+    rows[0] = row("ens3", [v + 1.0 for v in spread], 10.0)
+    assert "+1.000" in compare.verdict(rows) and ": clear" in compare.verdict(rows)
