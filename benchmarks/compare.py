@@ -54,6 +54,7 @@ COLORS = {
     "ens3-islands-merge": "tab:gray",
     "ens3-grow-prune-tune": "black",
     "ens3-grow-prune20-tune": "gold",
+    "ens3-grow-prune10-tune": "darkred",
     "neat": "tab:blue",
     "cma": "tab:green",
 }
@@ -107,6 +108,9 @@ ENS3_GROW_PRUNE20_TUNE = {
 """ens3-grow-prune20-tune, a hybrid: ens3-grow-prune-tune with a coarse pruning (each
 removal may cost up to 20 % of the fitness) and a longer tuning (40 % of the budget) that
 wins the fitness back, for smaller nets (S8-isl-gpt-p40-tol20 on the tuning seeds)."""
+ENS3_GROW_PRUNE10_TUNE = {**ENS3_GROW_PRUNE20_TUNE, "prune_tolerance": 0.1}
+"""ens3-grow-prune10-tune, a hybrid: ens3-grow-prune20-tune with a pruning tolerance of 10 %
+(S8-isl-gpt-p40-tol10, the best median of the session-8 tuning runs on seeds 101-110)."""
 ENS3_SETTINGS: dict[str, dict[str, Any]] = {
     "ens3": {},
     "ens3-cost": ENS3_COST,
@@ -118,6 +122,7 @@ ENS3_SETTINGS: dict[str, dict[str, Any]] = {
     "ens3-islands-merge": ENS3_ISLANDS_MERGE,
     "ens3-grow-prune-tune": ENS3_GROW_PRUNE_TUNE,
     "ens3-grow-prune20-tune": ENS3_GROW_PRUNE20_TUNE,
+    "ens3-grow-prune10-tune": ENS3_GROW_PRUNE10_TUNE,
 }
 """Each ENS3 variant's settings that differ from :class:`Ens3Settings`' defaults."""
 ENS3_VARIANTS = tuple(ENS3_SETTINGS)
