@@ -55,6 +55,7 @@ COLORS = {
     "ens3-grow-prune-tune": "black",
     "ens3-grow-prune20-tune": "gold",
     "ens3-grow-prune10-tune": "darkred",
+    "ens3-cost-restart-phase": "plum",
     "ens3-cost-restart-tune": "darkviolet",
     "neat": "tab:blue",
     "cma": "tab:green",
@@ -112,9 +113,12 @@ wins the fitness back, for smaller nets (S8-isl-gpt-p40-tol20 on the tuning seed
 ENS3_GROW_PRUNE10_TUNE = {**ENS3_GROW_PRUNE20_TUNE, "prune_tolerance": 0.1}
 """ens3-grow-prune10-tune, a hybrid: ens3-grow-prune20-tune with a pruning tolerance of 10 %
 (S8-isl-gpt-p40-tol10, the best median of the session-8 tuning runs on seeds 101-110)."""
+ENS3_COST_RESTART_PHASE = {**ENS3_COST_PHASE, "restart_after": 10}
+"""ens3-cost-restart-phase: ens3-cost-phase whose population starts afresh after 10
+generations without progress (S6-costphase-restart10 on the tuning seeds); ENS3 alone, the
+reference for ens3-cost-restart-tune."""
 ENS3_COST_RESTART_TUNE = {
-    **ENS3_COST_PHASE,
-    "restart_after": 10,
+    **ENS3_COST_RESTART_PHASE,
     "parameter_optimizer": "cma",
     "prune_before_tuning": True,
 }
@@ -134,6 +138,7 @@ ENS3_SETTINGS: dict[str, dict[str, Any]] = {
     "ens3-grow-prune-tune": ENS3_GROW_PRUNE_TUNE,
     "ens3-grow-prune20-tune": ENS3_GROW_PRUNE20_TUNE,
     "ens3-grow-prune10-tune": ENS3_GROW_PRUNE10_TUNE,
+    "ens3-cost-restart-phase": ENS3_COST_RESTART_PHASE,
     "ens3-cost-restart-tune": ENS3_COST_RESTART_TUNE,
 }
 """Each ENS3 variant's settings that differ from :class:`Ens3Settings`' defaults."""
