@@ -570,6 +570,50 @@ def test_prune_before_tuning_tunes_the_pruned_net_and_reports_a_tuned_one(monkey
     assert result.trials_used == 240
 
 
+def test_final_prune_prunes_the_best_tuned_net_and_reports_it(monkeypatch) -> None:
+    """Grow, prune, tune, prune: the last pruning starts from the net the run would
+    otherwise report (the best tuned one, or the pruned one standing in for its parent),
+    removes something at a tolerance of 20 % and reports that net, charged to the budget."""
+    starts = []
+    original = BudgetedEvolution.prune_recorded_best
+
+    def prune_recorded_best(self, tolerance=None):  # noqa: ANN001, ANN202
+        if tolerance is not None:  # the final pruning
+            individual, generation = self.best
+            reference = self.recorded[(generation, individual.id)]
+            assert individual.net is self.scorer.recorder.best_net
+            assert reference == self.scorer.recorder.best_fitness
+            starts.append((individual.net, reference))
+        return original(self, tolerance)
+
+    monkeypatch.setattr(BudgetedEvolution, "prune_recorded_best", prune_recorded_best)
+    settings = Ens3Settings(
+        parameter_phase=0.4,
+        prune_share=0.1,
+        parameter_optimizer="cma",
+        prune_before_tuning=True,
+        final_prune_share=0.2,
+        final_prune_tolerance=0.2,
+    )
+    with Evaluator(1) as evaluator:
+        result = run_method(Ens3Method(settings), TASK, budget=240, seed=4, evaluator=evaluator)
+    assert len(starts) == 1
+    tuned, fitness = starts[0]
+    assert (result.hidden, result.synapses) != tuned.size
+    assert result.hidden <= tuned.size[0] and result.synapses <= tuned.size[1]
+    assert result.best_fitness >= fitness - 0.2 * abs(fitness)
+    assert any(
+        (e.fitness, e.hidden, e.synapses) == (result.best_fitness, result.hidden, result.synapses)
+        for e in result.evaluations
+    )
+    assert 240 - 0.2 * 240 <= result.trials_used <= 240  # pruning may finish early
+
+
+def test_final_prune_without_prune_before_tuning_is_refused() -> None:
+    with pytest.raises(ValueError, match="final_prune_share needs prune_before_tuning"):
+        Ens3Settings(final_prune_share=0.1, prune_share=0.1)
+
+
 def test_prune_before_tuning_without_cma_or_pruning_is_refused() -> None:
     with pytest.raises(ValueError, match="prune_before_tuning needs parameter_optimizer 'cma'"):
         Ens3Settings(prune_before_tuning=True, prune_share=0.1, parameter_phase=0.3)

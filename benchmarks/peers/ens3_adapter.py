@@ -166,6 +166,13 @@ class Ens3Settings:
     ``prune_share`` of the budget, tolerance ``prune_tolerance``) and CMA-ES tunes the
     pruned net for the rest of the budget; the run reports the best tuned net (or the
     pruned net, if no sample beat it) with its own fitness. There is no pruning at the end."""
+    final_prune_share: float = 0.0
+    """With ``prune_before_tuning``: most of the budget kept back to prune the best tuned net
+    once more at the end (as ``prune_share`` does without it), with tolerance
+    ``final_prune_tolerance``; the run reports that net with its own fitness. 0: off."""
+    final_prune_tolerance: float = 0.0
+    """A removal from the tuned net is kept if its fitness drops by at most this share
+    (0: only removals that cost it nothing on its own trials)."""
     parameter_optimizer: str = "ens3"
     """Who tunes the weights in the parameter phase: 'ens3' (the engine's parameters-only
     mode) or 'cma': a hybrid, ENS3's structure search followed by CMA-ES (pycma) on the
@@ -203,6 +210,8 @@ class Ens3Settings:
                 "prune_before_tuning needs parameter_optimizer 'cma', prune_share > 0 and "
                 "parameter_phase > 0"
             )
+        if self.final_prune_share > 0 and not self.prune_before_tuning:
+            raise ValueError("final_prune_share needs prune_before_tuning")
 
 
 def seed_nets(task: BenchTask, settings: Ens3Settings, seed: int) -> list[Net]:
@@ -381,8 +390,9 @@ class BudgetedEvolution(Evolution):
                 self.scorer.recorder.add(self.scorer.budget.used, individual.net, raw)
         return evaluated, trials
 
-    def prune_recorded_best(self) -> PruneResult | None:
-        """Prune the best net recorded with what is left of the budget (see prune_share)."""
+    def prune_recorded_best(self, tolerance: float | None = None) -> PruneResult | None:
+        """Prune the best net recorded with what is left of the budget (see prune_share), at
+        ``tolerance`` (default ``prune_tolerance``)."""
         if self.best is None:
             return None
         individual, generation = self.best
@@ -397,7 +407,7 @@ class BudgetedEvolution(Evolution):
             generation,
             self.recorded[(generation, individual.id)],
             budget.nets_that_fit(budget.remaining, task),
-            tolerance=self.settings.prune_tolerance,
+            tolerance=self.settings.prune_tolerance if tolerance is None else tolerance,
             bulk=self.settings.prune_bulk,
             on_score=charge,
         )
@@ -522,6 +532,11 @@ class BudgetedEvolution(Evolution):
         budget.limit = limit
         assert result is not None
         self.event(f"pruned individual {parent.id} for the tuning: {result.summary()}")
+        # the pruned net stands in for its parent, on the parent's trials, until a tuned
+        # sample beats it (what final_prune_share prunes)
+        generation = self.best[1]
+        self.best = (replace(parent, net=result.net), generation)
+        self.recorded[(generation, parent.id)] = result.fitness
         return result.net, parent.id
 
     def start_cma(self, net: Net, parent: int) -> CmaPhase:
@@ -600,8 +615,10 @@ class Ens3Method:
                 settings=self.options,
             )
             full = scorer.budget.limit
-            prune_at_end = self.options.prune_share > 0 and not self.options.prune_before_tuning
-            cap = int(round(self.options.prune_share * full)) if prune_at_end else 0
+            options = self.options
+            prune_at_end = options.prune_share > 0 and not options.prune_before_tuning
+            final_share = options.final_prune_share if options.prune_before_tuning else 0.0
+            cap = int(round((options.prune_share if prune_at_end else final_share) * full))
             generation = 0
             while True:
                 # evolution stops where pruning's reserve begins: what pruning the best net
@@ -618,3 +635,7 @@ class Ens3Method:
             scorer.budget.limit = full
             if prune_at_end:
                 evolution.prune_recorded_best()
+            elif cap > 0:
+                result = evolution.prune_recorded_best(options.final_prune_tolerance)
+                if result is not None:
+                    evolution.event(f"pruned the tuned net: {result.summary()}")
