@@ -303,9 +303,10 @@ def verdict(rows: list[dict[str, Any]], variant: str = "ens3") -> str:
     """Whether an ENS3 variant met the issue's goal on a task, in one sentence.
 
     Goal: median best fitness at the budget at least the best peer's, and a smaller median
-    best net (hidden neurons + synapses) than NEAT's. The re-test medians are quoted too,
-    and, where the rows hold per-seed values, each difference with its 95 % bootstrap
-    interval and A12 (:mod:`benchmarks.stats`), so that a "met" by a hair reads as a tie.
+    best net (hidden neurons + synapses, :func:`net_size`) than NEAT's. The re-test medians
+    are quoted too, and, where the rows hold per-seed values, each difference with its 95 %
+    bootstrap interval and A12 (:mod:`benchmarks.stats`), so that a "met" by a hair reads as
+    a tie.
     """
     by = {row["method"]: row for row in rows}
     peers = {m: by[m] for m in PEERS if m in by}
@@ -324,8 +325,7 @@ def verdict(rows: list[dict[str, Any]], variant: str = "ens3") -> str:
     ]
     size_ok = True
     if "neat" in by:
-        my_size = mine["hidden"][0] + mine["synapses"][0]
-        neat_size = by["neat"]["hidden"][0] + by["neat"]["synapses"][0]
+        my_size, neat_size = net_size(mine), net_size(by["neat"])
         size_ok = my_size < neat_size
         parts.append(
             f"size {fmt(my_size, 1)} neurons+synapses vs NEAT {fmt(neat_size, 1)}"
@@ -335,6 +335,14 @@ def verdict(rows: list[dict[str, Any]], variant: str = "ens3") -> str:
     goal = "goal met" if fit_ok and size_ok else "goal NOT met"
     kind = " (a hybrid: CMA-ES tunes the weights of ENS3's net)" if is_hybrid(variant) else ""
     return f"**{variant}: {goal}**{kind}: " + "; ".join(parts) + "."
+
+
+def net_size(row: dict[str, Any]) -> float:
+    """A row's median net size, hidden neurons + synapses: the median of the per-seed sizes
+    where the row has them, else the sum of the two medians."""
+    if "size_values" in row:
+        return quartiles(row["size_values"])[0]
+    return row["hidden"][0] + row["synapses"][0]
 
 
 def seed_noise(mine: dict[str, Any], other: dict[str, Any], key: str, digits: int) -> str:
