@@ -11,8 +11,9 @@ trials (a net scored on two scenarios costs two). Per task and method it writes,
 * ``compare.json``  every run: settings, best fitness against trials used, net size, time;
 * ``compare.png``   best fitness so far against trials used: median and quartiles over seeds;
 * ``compare.md``    the table, the command that made it, and whether ENS3 met the goal
-  (at least the best peer's median fitness, with a smaller net than NEAT's). Text
-  below the ``NOTES_MARKER`` line in an existing compare.md is kept.
+  (at least the best peer's median fitness, with a smaller net than NEAT's), each
+  difference with its bootstrap interval over seeds and A12 (``benchmarks/stats.py``).
+  Text below the ``NOTES_MARKER`` line in an existing compare.md is kept.
 
 ``--resume`` reuses the runs of an existing compare.json that match (task, method,
 seed, budget), so an interrupted benchmark continues where it stopped; a run whose
