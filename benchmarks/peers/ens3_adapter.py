@@ -10,9 +10,10 @@ costs, like every other method's), switches the size costs on when
 ``parameter_phase`` of the budget before pruning (or, with ``parameter_optimizer: cma``,
 hands the best net's weights to CMA-ES: a hybrid) and, with ``prune_share``, ends by
 pruning the best net seen (:mod:`evo.prune`) and reporting the pruned net
-(``prune_before_tuning``: prunes before the tuning instead). Whether survivors are
-evaluated again is the engine's ``population.reevaluate``, and whether the population is
-split into islands its ``population.islands``; every trial run is charged to the budget.
+(``prune_before_tuning``: prunes before the tuning instead, and with ``final_prune_share``
+once more after it). Whether survivors are evaluated again is the engine's
+``population.reevaluate``, and whether the population is split into islands its
+``population.islands``; every trial run is charged to the budget.
 
 Operator settings are configs/quickstart.yaml's except where a field says otherwise
 (tuned on seeds 101-110, not the table's; compare.md's notes list what was tried); for
