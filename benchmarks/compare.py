@@ -305,9 +305,8 @@ def verdict(rows: list[dict[str, Any]], variant: str = "ens3") -> str:
 
     Goal: median best fitness at the budget at least the best peer's, and a smaller median
     best net (hidden neurons + synapses, :func:`net_size`) than NEAT's. The re-test medians
-    are quoted too, and, where the rows hold per-seed values, each difference with its 95 %
-    bootstrap interval and A12 (:mod:`benchmarks.stats`), so that a "met" by a hair reads as
-    a tie.
+    are quoted too, and each difference with its 95 % bootstrap interval over seeds and A12
+    (:mod:`benchmarks.stats`), so that a "met" by a hair reads as a tie.
     """
     by = {row["method"]: row for row in rows}
     peers = {m: by[m] for m in PEERS if m in by}
@@ -339,19 +338,14 @@ def verdict(rows: list[dict[str, Any]], variant: str = "ens3") -> str:
 
 
 def net_size(row: dict[str, Any]) -> float:
-    """A row's median net size, hidden neurons + synapses: the median of the per-seed sizes
-    where the row has them, else the sum of the two medians."""
-    if "size_values" in row:
-        return quartiles(row["size_values"])[0]
-    return row["hidden"][0] + row["synapses"][0]
+    """A row's median net size: the median over seeds of hidden neurons + synapses."""
+    return quartiles(row["size_values"])[0]
 
 
 def seed_noise(mine: dict[str, Any], other: dict[str, Any], key: str, digits: int) -> str:
     """', difference +0.006 [-0.081, +0.094], A12 0.52: within seed noise' for two rows'
     per-seed ``key`` values (95 % bootstrap interval of the difference of medians), or ''
-    where a row has no per-seed values."""
-    if key not in mine or key not in other:
-        return ""
+    where either has no finite value."""
     comparison = compare_medians(mine[key], other[key])
     if not math.isfinite(comparison.difference):
         return ""

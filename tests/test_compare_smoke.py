@@ -201,6 +201,8 @@ def test_verdict_fails_the_goal_when_ens3_fits_better_but_its_net_is_larger() ->
             "retest": (best, best, best),
             "hidden": (float(hidden), 0.0, 0.0),
             "synapses": (float(synapses), 0.0, 0.0),
+            "best_values": [best],
+            "size_values": [float(hidden + synapses)],
         }
 
     rows = [row("ens3", 2.0, 2, 30), row("neat", 1.5, 0, 13), row("cma", 1.8, 2, 45)]
@@ -446,7 +448,7 @@ def test_cma_phase_tunes_the_recorded_best_net_with_its_structure_fixed(monkeypa
     original_start, original_step = BudgetedEvolution.start_cma, BudgetedEvolution.cma_step
 
     def start_cma(self, net, parent):  # noqa: ANN001, ANN202
-        assert net is self.best[0].net, "without prune_before_tuning: the recorded best"
+        assert net is self.best.individual.net, "without prune_before_tuning: the recorded best"
         starts.append(net)
         return original_start(self, net, parent)
 
@@ -542,7 +544,7 @@ def test_prune_before_tuning_tunes_the_pruned_net_and_reports_a_tuned_one(monkey
     original = BudgetedEvolution.net_to_tune
 
     def net_to_tune(self):  # noqa: ANN001, ANN202
-        best = self.best[0].net
+        best = self.best.individual.net
         net, parent = original(self)
         chosen.append((best, net))
         return net, parent
@@ -577,10 +579,9 @@ def test_final_prune_prunes_the_best_tuned_net_and_reports_it(monkeypatch) -> No
     starts = []
     original = BudgetedEvolution.prune_recorded_best
 
-    def prune_recorded_best(self, tolerance=None):  # noqa: ANN001, ANN202
-        if tolerance is not None:  # the final pruning
-            individual, generation = self.best
-            reference = self.recorded[(generation, individual.id)]
+    def prune_recorded_best(self, tolerance):  # noqa: ANN001, ANN202
+        if self.cma is not None:  # the final pruning, after the tuning began
+            individual, reference = self.best.individual, self.best.fitness
             assert individual.net is self.scorer.recorder.best_net
             assert reference == self.scorer.recorder.best_fitness
             starts.append((individual.net, reference))

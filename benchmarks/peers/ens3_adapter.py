@@ -174,6 +174,16 @@ class Ens3Settings:
     final_prune_tolerance: float = 0.0
     """A removal from the tuned net is kept if its fitness drops by at most this share
     (0: only removals that cost it nothing on its own trials)."""
+
+    def end_pruning(self) -> tuple[float, float]:
+        """(share of the budget kept back, tolerance) of the pruning that ends the run:
+        ``prune_share`` / ``prune_tolerance``, or with ``prune_before_tuning`` (whose
+        ``prune_share`` goes before the tuning) ``final_prune_share`` /
+        ``final_prune_tolerance``; a share of 0: none."""
+        if self.prune_before_tuning:
+            return self.final_prune_share, self.final_prune_tolerance
+        return self.prune_share, self.prune_tolerance
+
     parameter_optimizer: str = "ens3"
     """Who tunes the weights in the parameter phase: 'ens3' (the engine's parameters-only
     mode) or 'cma': a hybrid, ENS3's structure search followed by CMA-ES (pycma) on the
@@ -361,9 +371,8 @@ class BudgetedEvolution(Evolution):
         self.restarts = 0
         self.since_restart = -math.inf
         """Best raw fitness evaluated since the last restart (or the start)."""
-        self.recorded: dict[tuple[int, int], float] = {}
-        self.best: tuple[Individual, int] | None = None
-        """The recorder's best net as (individual, generation of its evaluation)."""
+        self.best: RecordedBest | None = None
+        """The recorder's best net, with the evaluation that scored it."""
         self.cma: CmaPhase | None = None
         """The CMA-ES parameter phase, once begun (``parameter_optimizer: cma``)."""
 
@@ -383,20 +392,19 @@ class BudgetedEvolution(Evolution):
                 # the benchmark's fitness: this evaluation's, without size costs
                 self.scorer.budget.used += self.task.trials_per_net
                 raw = self.latest[individual.id]
-                self.recorded[(generation, individual.id)] = raw
                 if math.isfinite(raw):
                     self.since_restart = max(self.since_restart, raw)
                 if math.isfinite(raw) and raw > self.scorer.recorder.best_fitness:
-                    self.best = (individual, generation)
+                    self.best = RecordedBest(individual, generation, raw)
                 self.scorer.recorder.add(self.scorer.budget.used, individual.net, raw)
         return evaluated, trials
 
-    def prune_recorded_best(self, tolerance: float | None = None) -> PruneResult | None:
-        """Prune the best net recorded with what is left of the budget (see prune_share), at
-        ``tolerance`` (default ``prune_tolerance``)."""
+    def prune_recorded_best(self, tolerance: float) -> PruneResult | None:
+        """Prune the best net recorded with what is left of the budget (see prune_share) at
+        ``tolerance``, and settle the recorder on the pruned net."""
         if self.best is None:
             return None
-        individual, generation = self.best
+        best = self.best
         budget, task, recorder = self.scorer.budget, self.task, self.scorer.recorder
 
         def charge(net: Net, fitness: float) -> None:
@@ -404,11 +412,11 @@ class BudgetedEvolution(Evolution):
             recorder.add(budget.used, net, fitness)
 
         result = self.prune_on(
-            individual,
-            generation,
-            self.recorded[(generation, individual.id)],
+            best.individual,
+            best.generation,
+            best.fitness,
             budget.nets_that_fit(budget.remaining, task),
-            tolerance=self.settings.prune_tolerance if tolerance is None else tolerance,
+            tolerance=tolerance,
             bulk=self.settings.prune_bulk,
             on_score=charge,
         )
@@ -521,7 +529,7 @@ class BudgetedEvolution(Evolution):
         if self.best is None:
             parent = max(self.state.population, key=lambda ind: ind.raw_fitness)
             return parent.net, parent.id
-        parent = self.best[0]
+        parent = self.best.individual
         if not self.settings.prune_before_tuning:
             return parent.net, parent.id
         budget = self.scorer.budget
@@ -529,15 +537,14 @@ class BudgetedEvolution(Evolution):
         budget.limit = min(limit, budget.used + round(self.settings.prune_share * self.full_budget))
         # the recorder is settled on the pruned net, and only the tuning's samples follow, so
         # the run's result is the best of those and the pruned net (see prune_before_tuning)
-        result = self.prune_recorded_best()
+        result = self.prune_recorded_best(self.settings.prune_tolerance)
         budget.limit = limit
         assert result is not None
         self.event(f"pruned individual {parent.id} for the tuning: {result.summary()}")
         # the pruned net stands in for its parent, on the parent's trials, until a tuned
         # sample beats it (what final_prune_share prunes)
-        generation = self.best[1]
-        self.best = (replace(parent, net=result.net), generation)
-        self.recorded[(generation, parent.id)] = result.fitness
+        stand_in = replace(parent, net=result.net)
+        self.best = replace(self.best, individual=stand_in, fitness=result.fitness)
         return result.net, parent.id
 
     def start_cma(self, net: Net, parent: int) -> CmaPhase:
@@ -567,6 +574,16 @@ class BudgetedEvolution(Evolution):
 
     def plot(self) -> None:
         """No fitness.png: the benchmark times the method, not the run directory's figure."""
+
+
+@dataclass(frozen=True)
+class RecordedBest:
+    """The best net recorded: its individual, the generation whose trials scored it (the
+    trials pruning re-runs) and that fitness."""
+
+    individual: Individual
+    generation: int
+    fitness: float
 
 
 @dataclass(frozen=True)
@@ -616,17 +633,15 @@ class Ens3Method:
                 settings=self.options,
             )
             full = scorer.budget.limit
-            options = self.options
-            prune_at_end = options.prune_share > 0 and not options.prune_before_tuning
-            final_share = options.final_prune_share if options.prune_before_tuning else 0.0
-            cap = int(round((options.prune_share if prune_at_end else final_share) * full))
+            share, tolerance = self.options.end_pruning()
+            cap = int(round(share * full))
             generation = 0
             while True:
                 # evolution stops where pruning's reserve begins: what pruning the best net
                 # so far can need at most, and never more than prune_share of the budget
                 reserve = cap
                 if cap > 0 and evolution.best is not None:
-                    need = max_evaluations(evolution.best[0].net, self.options.prune_bulk)
+                    need = max_evaluations(evolution.best.individual.net, self.options.prune_bulk)
                     reserve = min(cap, need * task.trials_per_net)
                 scorer.budget.limit = full - reserve
                 if scorer.budget.nets_that_fit(1, task) == 0:
@@ -634,9 +649,5 @@ class Ens3Method:
                 evolution.step(generation)
                 generation += 1
             scorer.budget.limit = full
-            if prune_at_end:
-                evolution.prune_recorded_best()
-            elif cap > 0:
-                result = evolution.prune_recorded_best(options.final_prune_tolerance)
-                if result is not None:
-                    evolution.event(f"pruned the tuned net: {result.summary()}")
+            if share > 0:
+                evolution.prune_recorded_best(tolerance)
