@@ -175,15 +175,6 @@ class Ens3Settings:
     """A removal from the tuned net is kept if its fitness drops by at most this share
     (0: only removals that cost it nothing on its own trials)."""
 
-    def end_pruning(self) -> tuple[float, float]:
-        """(share of the budget kept back, tolerance) of the pruning that ends the run:
-        ``prune_share`` / ``prune_tolerance``, or with ``prune_before_tuning`` (whose
-        ``prune_share`` goes before the tuning) ``final_prune_share`` /
-        ``final_prune_tolerance``; a share of 0: none."""
-        if self.prune_before_tuning:
-            return self.final_prune_share, self.final_prune_tolerance
-        return self.prune_share, self.prune_tolerance
-
     parameter_optimizer: str = "ens3"
     """Who tunes the weights in the parameter phase: 'ens3' (the engine's parameters-only
     mode) or 'cma': a hybrid, ENS3's structure search followed by CMA-ES (pycma) on the
@@ -223,6 +214,15 @@ class Ens3Settings:
             )
         if self.final_prune_share > 0 and not self.prune_before_tuning:
             raise ValueError("final_prune_share needs prune_before_tuning")
+
+    def end_pruning(self) -> tuple[float, float]:
+        """(share of the budget kept back, tolerance) of the pruning that ends the run:
+        ``prune_share`` / ``prune_tolerance``, or with ``prune_before_tuning`` (whose
+        ``prune_share`` goes before the tuning) ``final_prune_share`` /
+        ``final_prune_tolerance``; a share of 0: none."""
+        if self.prune_before_tuning:
+            return self.final_prune_share, self.final_prune_tolerance
+        return self.prune_share, self.prune_tolerance
 
 
 def seed_nets(task: BenchTask, settings: Ens3Settings, seed: int) -> list[Net]:
@@ -638,7 +638,7 @@ class Ens3Method:
             generation = 0
             while True:
                 # evolution stops where pruning's reserve begins: what pruning the best net
-                # so far can need at most, and never more than prune_share of the budget
+                # so far can need at most, and never more than its share (end_pruning)
                 reserve = cap
                 if cap > 0 and evolution.best is not None:
                     need = max_evaluations(evolution.best.individual.net, self.options.prune_bulk)
