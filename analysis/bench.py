@@ -11,6 +11,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from nets.assignments import parse_assignments
 from nets.errors import InputError
 from nets.model import Net
 from nets.runtime import CompiledNet, compile_net
@@ -71,13 +72,4 @@ def neuron_name(net: Net, ref: NeuronRef) -> str:
 
 def parse_settings(pairs: list[str] | None, option: str = "--set") -> dict[str, float]:
     """``ID_OR_LABEL=VALUE`` strings from the CLI as settings (refs kept as text)."""
-    settings: dict[str, float] = {}
-    for text in pairs or []:
-        ref, sep, raw = text.partition("=")
-        if not sep or not ref.strip():
-            raise InputError(f"{option} expects ID_OR_LABEL=VALUE, got {text!r}")
-        try:
-            settings[ref.strip()] = float(raw)
-        except ValueError:
-            raise InputError(f"{option} {ref.strip()!r}: expected a number, got {raw!r}") from None
-    return settings
+    return parse_assignments(pairs, option, numbers=True, form="ID_OR_LABEL=VALUE")

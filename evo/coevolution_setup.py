@@ -19,7 +19,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from evo.config import RunConfig
-from evo.setup import resolve_refs
+from evo.seed_refs import resolve_refs
 from evo.tasks import interface_of
 from evo.variation import SynapseRule
 from nets import Net, resolve_net

@@ -267,8 +267,7 @@ def config_scorer(
 ) -> Score:
     """:func:`trial_scorer` with a run config's world, scenarios, lengths, noise, seed and
     fitness weights (``config``: an :class:`~evo.config.RunConfig`)."""
-    from evo.run import weights_of
-    from evo.tasks import option_items
+    from evo.tasks import option_items, weights_of
 
     return trial_scorer(
         evaluator,

@@ -32,7 +32,7 @@ from evo.population import Individual, initial_population
 from evo.prune import PruneResult, config_scorer, prune_net
 from evo.setup import Prepared, check_semantics
 from evo.store import RunState, RunStore
-from evo.tasks import option_items, task_terms
+from evo.tasks import option_items, task_terms, weights_of
 from nets import Net
 from nets.errors import InputError
 
@@ -75,11 +75,6 @@ def generation_jobs(
         for s, scenario in enumerate(config.scenarios)
         for trial in range(config.trials)
     ]
-
-
-def weights_of(config: RunConfig) -> dict[str, float]:
-    _, defaults = task_terms(config.world)
-    return dict(config.fitness) if config.fitness else dict(defaults)
 
 
 class Evolution:

@@ -7,26 +7,22 @@ the file, the key and what was expected.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from evo.config import RunConfig, SeedRef
+from evo.coevolution_setup import resolve_populations
+from evo.config import RunConfig
 from evo.configfile import load_config
+from evo.seed_refs import resolve_refs
 from evo.tasks import (
     KINEMATIC_WORLDS,
     check_fitness_terms,
     check_world,
-    interface_of,
-    interface_world,
     scenario_names,
 )
-from nets import Net, resolve_net
-from nets.edit import set_protected
+from nets import Net
 from nets.errors import InputError
-from nets.resolve import SEED_PREFIX
-from nets.seeds import seed_spec
 from nets.yamlio import suggest
 
 
@@ -50,8 +46,6 @@ def prepare(path: str | Path, overrides: dict[str, Any] | None = None) -> Prepar
         given = ", ".join(f"{k}={v}" for k, v in overrides.items())
         text = f"# command-line overrides: {given}\n" + text
     if config.coevolution.enabled:
-        from evo.coevolution_setup import resolve_populations
-
         populations = resolve_populations(config, file=path)
         return Prepared(config=config, seeds=[], config_text=text, populations=populations)
     return Prepared(config=config, seeds=resolve_seeds(config, file=path), config_text=text)
@@ -104,39 +98,3 @@ def check_semantics(config: RunConfig, *, file: str | Path) -> None:
 def resolve_seeds(config: RunConfig, *, file: str | Path) -> list[Net]:
     """Build or load every seed net and check it fits the world's sensors and motors."""
     return resolve_refs(config.seeds, world=config.world, key="seeds", file=file)
-
-
-def resolve_refs(refs: Sequence[SeedRef], *, world: str, key: str, file: str | Path) -> list[Net]:
-    """Build or load the nets ``refs`` name (a seed's ``world`` parameter defaults to
-    ``world``) and check each has ``world``'s sensors and motors; errors name ``key[i]``."""
-    sensors, motors = interface_of(world)
-    nets = []
-    for index, ref in enumerate(refs):
-        where = f"{key}[{index}]"
-        params = dict(ref.params)
-        try:
-            if ref.net.startswith(SEED_PREFIX):
-                spec = seed_spec(ref.net[len(SEED_PREFIX) :])
-                if "world" in spec.defaults and "world" not in params:
-                    params["world"] = (
-                        world if world not in KINEMATIC_WORLDS else interface_world(world)
-                    )
-            elif not Path(ref.net).exists():
-                raise InputError(f"net file {ref.net} not found; expected a net file or seed:NAME")
-            net = resolve_net(ref.net, params)
-        except InputError as err:
-            raise InputError(
-                err.message,
-                file=err.file or file,
-                line=err.line,
-                key=where if err.file is None else err.key,
-            ) from None
-        if len(net.inputs) != len(sensors) or len(net.outputs) != len(motors):
-            raise InputError(
-                f"{ref} has {len(net.inputs)} inputs and {len(net.outputs)} outputs; the "
-                f"{world!r} world needs {len(sensors)} and {len(motors)}",
-                file=file,
-                key=where,
-            )
-        nets.append(set_protected(net) if ref.frozen else net)
-    return nets

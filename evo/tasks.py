@@ -247,6 +247,12 @@ def task_terms(world: str) -> tuple[tuple[str, ...], Mapping[str, float]]:
     return sim_terms(), {"forward_distance": 1.0}
 
 
+def weights_of(config: Any) -> dict[str, float]:
+    """A run config's fitness weights: its own, or its world's defaults if it names none."""
+    _, defaults = task_terms(config.world)
+    return dict(config.fitness) if config.fitness else dict(defaults)
+
+
 def check_fitness_terms(
     world: str, used: Iterable[str], *, file: str | Path | None = None, key: str | None = None
 ) -> None:

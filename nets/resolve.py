@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from typing import Any
 
+from nets.assignments import parse_assignments
 from nets.errors import InputError
 from nets.model import Net
 from nets.netfile import load_net
-from nets.seeds import SEEDS, parse_params, seed_net
+from nets.seeds import SEEDS, seed_net
 
 SEED_PREFIX = "seed:"
 
@@ -15,7 +16,7 @@ SEED_PREFIX = "seed:"
 def resolve_net(ref: str, params: list[str] | dict[str, Any] | None = None) -> Net:
     """``seed:NAME`` builds a seed with ``params`` (``key=value`` strings or a dict);
     anything else is read as a net file, which takes no parameters."""
-    values = params if isinstance(params, dict) else parse_params(params)
+    values = params if isinstance(params, dict) else parse_assignments(params, "--param")
     if ref.startswith(SEED_PREFIX):
         return seed_net(ref[len(SEED_PREFIX) :], **values)
     if values:

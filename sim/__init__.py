@@ -1,7 +1,7 @@
 """pybullet worlds (single-leg rail, hexapod), terrain builders and the executor.
 
-Names are loaded on first use, so ``import sim.cli`` (the CLI registering its commands)
-does not load pybullet.
+Names are loaded on first use, so importing the CLI (which registers every command) does
+not load pybullet.
 """
 
 from __future__ import annotations

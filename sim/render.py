@@ -1,9 +1,8 @@
-"""Headless frames with pybullet's software renderer (TinyRenderer) and a GIF writer."""
+"""Headless frames with pybullet's software renderer (TinyRenderer); analysis writes them."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
@@ -41,9 +40,3 @@ class GifRecorder:
         )
         rgba = np.reshape(np.asarray(image[2], dtype=np.uint8), (self.height, self.width, 4))
         self.frames.append(rgba[..., :3].copy())
-
-    def save(self, path: str | Path, seconds_per_frame: float) -> Path:
-        """Write the frames as a looping GIF playing at simulated speed."""
-        from analysis._figure import save_gif
-
-        return save_gif(self.frames, path, seconds_per_frame)

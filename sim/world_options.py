@@ -7,7 +7,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import Any
 
-from nets.seeds import parse_params
+from nets.assignments import parse_assignments
 from sim.world import check_world_options
 
 __all__ = ["check_world_options", "parse_world_options"]
@@ -15,4 +15,4 @@ __all__ = ["check_world_options", "parse_world_options"]
 
 def parse_world_options(items: Iterable[str]) -> dict[str, Any]:
     """``--world-option KEY=VALUE`` strings as checked world options."""
-    return check_world_options(parse_params(list(items), flag="--world-option"))
+    return check_world_options(parse_assignments(list(items), "--world-option"))

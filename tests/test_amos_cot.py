@@ -7,7 +7,7 @@ import csv
 import numpy as np
 import pytest
 
-from sim.amos_study import GAITS, stance, sweep
+from analysis.amos_study import GAITS, stance, sweep
 
 
 def test_stance_fills_short_contact_gaps_only():

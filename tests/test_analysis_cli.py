@@ -8,8 +8,8 @@ import json
 import numpy as np
 import pytest
 
-from analysis.cli import register_net_draw
 from analysis.hysteresis import single_neuron_switches
+from evo.cli import build_parser
 from nets.errors import InputError
 
 PAIR = "seed:hysteresis-pair"
@@ -182,12 +182,8 @@ def test_plot_writes_fitness_curves_of_run_directories(cli, tmp_path):
 
 
 def net_parser() -> argparse.ArgumentParser:
-    """A stand-in for ``ens3 net`` with ``draw`` registered the way nets.cli will do it."""
-    parser = argparse.ArgumentParser(prog="ens3")
-    commands = parser.add_subparsers(dest="command", required=True)
-    net = commands.add_parser("net")
-    register_net_draw(net.add_subparsers(dest="net_command", required=True))
-    return parser
+    """The ``ens3`` parser (``net draw`` among its commands)."""
+    return build_parser()
 
 
 def test_net_draw_writes_png_and_gif(tmp_path):

@@ -192,7 +192,8 @@ def scripted_generation(tmp_path, mode):
     from dataclasses import replace
 
     from evo.population import Individual
-    from evo.run import Evolution, weights_of
+    from evo.run import Evolution
+    from evo.tasks import weights_of
 
     overrides = {"population": {"size": 16, "keep_best": 1, "reevaluate": mode}}
     state = evolve(config(tmp_path, generations=1), tmp_path / mode, overrides=overrides)

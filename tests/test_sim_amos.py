@@ -77,7 +77,7 @@ def test_mnn_walks_the_amos_body_forward(amos, mi):
 @pytest.fixture(scope="module")
 def gaits(amos):
     """One 700-step MNN trial per gait on hard ground (the sweep's own analysis)."""
-    from sim.amos_study import run_gait
+    from analysis.amos_study import run_gait
 
     return {
         mi: run_gait(amos, mi, 0, steps=700, warmup=200, ground="hard") for mi in (0.02, 0.04, 0.18)
@@ -99,7 +99,7 @@ def test_wave_gait_at_low_mi_and_tripod_at_high_mi(gaits):
 
 
 def test_stance_from_readings_ignores_rocking_feet():
-    from sim.amos_study import stance_from_readings
+    from analysis.amos_study import stance_from_readings
 
     # a stance foot rocking to 0.2 (2 mm up) stays in stance; lifting to 0 is a swing
     readings = np.array([[1.0, 0.2, 0.8, 0.0, 0.0, 0.3, 0.9, 1.0]]).T

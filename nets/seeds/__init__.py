@@ -111,23 +111,6 @@ def seed_net(name: str, **params: Any) -> Net:
     return spec.build(**params)
 
 
-def parse_params(pairs: list[str] | None, flag: str = "--param") -> dict[str, Any]:
-    """Turn CLI ``key=value`` strings (of option ``flag``) into a dict; values are read as
-    YAML scalars (``-0.04``, ``soft``, ``true``)."""
-    import yaml
-
-    params: dict[str, Any] = {}
-    for pair in pairs or []:
-        key, sep, text = pair.partition("=")
-        if not sep or not key.strip():
-            raise InputError(f"{flag} expects key=value, got {pair!r}")
-        try:
-            params[key.strip()] = yaml.safe_load(text)
-        except yaml.YAMLError:
-            params[key.strip()] = text
-    return params
-
-
 def _coerce(seed: str, key: str, value: Any, default: Any) -> Any:
     expected = type(default)
     if isinstance(default, bool):

@@ -1,4 +1,4 @@
-"""``ens3 evolve`` and ``ens3 status``: argument parsing and printing only."""
+"""``ens3 evolve``: run, resume or describe an ENS3 evolution from a YAML config."""
 
 from __future__ import annotations
 
@@ -52,10 +52,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     evolve.set_defaults(func=evolve_command)
 
-    status = subparsers.add_parser("status", help="summarise a run directory")
-    status.add_argument("run", metavar="DIR")
-    status.set_defaults(func=status_command)
-
 
 def evolve_command(args: argparse.Namespace) -> int:
     from evo.api import evolve, resume
@@ -98,11 +94,4 @@ def evolve_command(args: argparse.Namespace) -> int:
             f"{out}: generation {best['generation']}, best fitness {best['best_fitness']:.4g}, "
             f"best net {out}/best.yaml"
         )
-    return 0
-
-
-def status_command(args: argparse.Namespace) -> int:
-    from evo.api import run_status
-
-    print(run_status(args.run), end="")
     return 0

@@ -7,7 +7,7 @@ import math
 from dataclasses import replace
 from pathlib import Path
 
-from evo.evaluate_command import add_trial_options
+from evo.cli.args import add_trial_options, parse_weights
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -39,7 +39,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def prune_command(args: argparse.Namespace) -> int:
     from evo.evaluate import Evaluator
-    from evo.evaluate_command import parse_weights
     from evo.netevaluator import check_nets_for_world, resolve_scenarios
     from evo.prune import prune_net, trial_scorer
     from evo.tasks import check_fitness_terms, check_world, option_items, task_terms

@@ -1,28 +1,47 @@
 """The ``ens3`` command: argument parsing and printing only; the work is library calls.
 
-Each package contributes its commands through a ``register(subparsers)`` function.
-User mistakes (:class:`~nets.errors.InputError`, and files the system refuses to write)
-print one line and exit with status 2.
+One module of this package per command, each with a ``register(subparsers)`` function;
+:data:`COMMANDS` lists them in the order ``ens3 --help`` shows them. User mistakes
+(:class:`~nets.errors.InputError`, and files the system refuses to write) print one line
+and exit with status 2.
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
 
+from evo.cli import (
+    analyse,
+    assemble,
+    cot,
+    evaluate,
+    evolve,
+    net,
+    plot,
+    prune,
+    replay,
+    scenarios,
+    seeds,
+    status,
+)
 from nets.errors import InputError
 
-COMMAND_MODULES = (
-    "nets.cli",
-    "scenarios.cli",
-    "sim.cli",
-    "evo.commands",
-    "evo.evaluate_command",
-    "evo.prune_command",
-    "analysis.cli",
+COMMANDS = (
+    seeds,
+    net,
+    assemble,
+    scenarios,
+    replay,
+    cot,
+    evolve,
+    status,
+    evaluate,
+    prune,
+    analyse,
+    plot,
 )
-"""Modules that register subcommands; a module not yet written is skipped."""
+"""The command modules, in help order."""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -31,14 +50,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Evolve and analyse recurrent neural controllers for walking robots.",
     )
     subparsers = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for name in COMMAND_MODULES:
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as err:
-            if err.name == name:
-                continue
-            raise
-        module.register(subparsers)
+    for command in COMMANDS:
+        command.register(subparsers)
     return parser
 
 

@@ -1,42 +1,23 @@
-"""CLI commands about nets: ``ens3 seeds`` and ``ens3 net show|check|run|save``."""
+"""``ens3 net show|check|run|save|draw``: one net at a time, without a simulator."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import sys
+from pathlib import Path
 
 import numpy as np
 
+from evo.cli.args import add_net_argument, input_settings
 from nets.errors import InputError
 from nets.model import Net
 from nets.netfile import check_net_text, dumps_net, save_net
 from nets.resolve import SEED_PREFIX, resolve_net
 from nets.runtime import compile_net
-from nets.seeds import SEEDS
-
-
-def add_net_argument(parser: argparse.ArgumentParser, name: str = "net", nargs=None) -> None:
-    """The NET argument every command shares: a file or seed:NAME, plus --param."""
-    parser.add_argument(
-        name,
-        nargs=nargs,
-        metavar=name.upper(),
-        help="net file (YAML) or seed:NAME (see 'ens3 seeds')",
-    )
-    parser.add_argument(
-        "--param",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="seed parameter (repeatable), e.g. --param b=2.4",
-    )
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    seeds = subparsers.add_parser("seeds", help="list the seed nets")
-    seeds.set_defaults(func=cmd_seeds)
-
     net = subparsers.add_parser("net", help="show, check, run or save a net")
     net_commands = net.add_subparsers(dest="net_command", required=True, metavar="COMMAND")
 
@@ -65,46 +46,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_net_argument(save)
     save.add_argument("--out", required=True, help="output YAML file")
     save.set_defaults(func=cmd_save)
-    from analysis.cli import register_net_draw  # analysis draws nets; nets owns 'net'
-
-    register_net_draw(net_commands)
-
-    register_assemble(subparsers)
-
-
-def register_assemble(subparsers: argparse._SubParsersAction) -> None:
-    assemble = subparsers.add_parser(
-        "assemble", help="build a hexapod net from fore, middle, hind leg nets and a coupling net"
-    )
-    for leg in ("fore", "middle", "hind", "coupling"):
-        assemble.add_argument(leg, metavar=leg.upper(), help="net file or seed:NAME")
-    assemble.add_argument("--mode", default="ipsilateral", help="ipsilateral (default) or any")
-    assemble.add_argument("--out", required=True, help="output YAML file for the hexapod net")
-    assemble.set_defaults(func=cmd_assemble)
-
-
-def cmd_assemble(args: argparse.Namespace) -> int:
-    from nets.connector import assemble
-
-    legs = [resolve_net(ref) for ref in (args.fore, args.middle, args.hind, args.coupling)]
-    net = assemble(*legs, mode=args.mode)
-    path = save_net(net, args.out)
-    hidden, synapses = net.size
-    print(
-        f"wrote {path}: {len(net.inputs)} inputs, {len(net.outputs)} outputs, "
-        f"{hidden} hidden neurons, {synapses} synapses"
-    )
-    return 0
-
-
-def cmd_seeds(args: argparse.Namespace) -> int:
-    width = max(len(name) for name in SEEDS)
-    for spec in SEEDS.values():
-        params = ", ".join(f"{k}={v}" for k, v in spec.defaults.items())
-        print(f"{spec.name:<{width}}  {spec.description}")
-        if params:
-            print(f"{'':<{width}}  parameters: {params}")
-    return 0
+    register_draw(net_commands)
 
 
 def cmd_show(args: argparse.Namespace) -> int:
@@ -172,17 +114,8 @@ def constant_inputs(net: Net, assignments: list[str]) -> np.ndarray:
     """Sensor vector from ``ID_OR_LABEL=VALUE`` strings; unnamed inputs are 0."""
     values = np.zeros(len(net.inputs))
     position = {n.id: i for i, n in enumerate(net.inputs)}
-    for text in assignments:
-        ref, sep, raw = text.partition("=")
-        if not sep:
-            raise InputError(f"--input expects ID_OR_LABEL=VALUE, got {text!r}")
-        neuron = net.neuron(ref.strip())
-        if neuron.id not in position:
-            raise InputError(f"--input {ref.strip()!r}: neuron {neuron.id} is not an input neuron")
-        try:
-            values[position[neuron.id]] = float(raw)
-        except ValueError:
-            raise InputError(f"--input {ref.strip()!r}: expected a number, got {raw!r}") from None
+    for ref, value in input_settings(net, assignments).items():
+        values[position[net.neuron(ref).id]] = value
     return values
 
 
@@ -222,3 +155,61 @@ def format_net(net: Net) -> str:
 def _end(net: Net, neuron_id: int) -> str:
     label = net.neuron(neuron_id).label
     return f"{neuron_id} ({label})" if label else str(neuron_id)
+
+
+def register_draw(net_subparsers: argparse._SubParsersAction) -> None:
+    """``ens3 net draw``."""
+    draw = net_subparsers.add_parser("draw", help="draw a net as a graph (PNG), activity as GIF")
+    add_net_argument(draw)
+    draw.add_argument("--out", required=True, help="output PNG")
+    draw.add_argument(
+        "--weights",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="write weights next to synapses (default: nets of <= 16 synapses)",
+    )
+    draw.add_argument("--gif", metavar="GIF", help="also animate activity over a run")
+    draw.add_argument(
+        "--trace",
+        metavar="NPY",
+        help="recorded outputs for --gif (steps x neurons .npy); without it the "
+        "net runs --steps updates from reset under --input values",
+    )
+    draw.add_argument("--steps", type=int, default=60, help="updates for --gif (default 60)")
+    draw.add_argument(
+        "--input",
+        action="append",
+        default=[],
+        metavar="ID_OR_LABEL=VALUE",
+        help="constant input value for --gif (repeatable; others are 0)",
+    )
+    draw.add_argument("--fps", type=int, default=10, help="GIF frames per second (default 10)")
+    draw.set_defaults(func=cmd_draw)
+
+
+def cmd_draw(args: argparse.Namespace) -> int:
+    from analysis._figure import check_gif_path
+    from analysis.drawing import animate_activity, draw_net
+
+    net = resolve_net(args.net, args.param)
+    if args.gif:
+        check_gif_path(args.gif)
+    draw_net(net, path=args.out, weights=args.weights)
+    print(f"wrote {args.out}")
+    if args.gif:
+        if args.trace:
+            trace = _load_trace(args.trace)
+        else:
+            from analysis.dynamics import run_constant
+
+            trace = run_constant(net, settings=input_settings(net, args.input), steps=args.steps)
+        animate_activity(net, trace, args.gif, fps=args.fps)
+        print(f"wrote {args.gif}")
+    return 0
+
+
+def _load_trace(path: str) -> np.ndarray:
+    try:
+        return np.load(Path(path), allow_pickle=False)
+    except (OSError, ValueError) as err:
+        raise InputError(f"cannot read trace {path}: {err}") from None

@@ -1,5 +1,4 @@
-"""CLI commands of the analysis package: ``ens3 analyse`` (hysteresis, dynamics, scan,
-lesion, stimulate), ``ens3 plot`` and, registered by ``nets.cli``, ``ens3 net draw``.
+"""``ens3 analyse``: hysteresis, dynamics, scan, lesion and stimulation experiments.
 
 Parsing and printing only; every command is one or two library calls.
 """
@@ -8,20 +7,18 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 
 import numpy as np
 
 from analysis.bench import parse_settings
 from analysis.parameters import Axis, Variation, bias, held, seed_parameter, weight
-from nets.cli import add_net_argument
+from evo.cli.args import add_net_argument, input_settings
 from nets.errors import InputError
-from nets.model import Net
 from nets.resolve import resolve_net
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    """Add ``analyse`` (with its sub-commands) and ``plot`` to the ``ens3`` command."""
+    """Add ``analyse`` with its sub-commands."""
     analyse = subparsers.add_parser(
         "analyse", help="hysteresis, dynamics, lesion and stimulation experiments on a net"
     )
@@ -72,7 +69,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "dynamics", help="fixed point, period and transient under constant inputs"
     )
     add_net_argument(dynamics)
-    _add_constant_inputs(dynamics)
+    _addinput_settings(dynamics)
     dynamics.add_argument("--json", action="store_true", help="print one JSON object")
     dynamics.set_defaults(func=cmd_dynamics)
 
@@ -93,7 +90,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         metavar="ID_OR_LABEL",
         help="neuron whose output range is reported",
     )
-    _add_constant_inputs(scan)
+    _addinput_settings(scan)
     scan.add_argument("--plot", metavar="PNG", help="draw the scan into this file")
     scan.add_argument(
         "--measure",
@@ -149,43 +146,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     stimulate.add_argument("--json", action="store_true", help="print one JSON object")
     stimulate.set_defaults(func=cmd_stimulate)
 
-    plot = subparsers.add_parser("plot", help="fitness curves of one or several run directories")
-    plot.add_argument("runs", nargs="+", metavar="RUN_DIR", help="run directories (or log.csv)")
-    plot.add_argument("--out", required=True, help="output PNG")
-    plot.set_defaults(func=cmd_plot)
 
-
-def register_net_draw(net_subparsers: argparse._SubParsersAction) -> None:
-    """Add ``draw`` under ``ens3 net`` (called by ``nets.cli``, which owns ``net``)."""
-    draw = net_subparsers.add_parser("draw", help="draw a net as a graph (PNG), activity as GIF")
-    add_net_argument(draw)
-    draw.add_argument("--out", required=True, help="output PNG")
-    draw.add_argument(
-        "--weights",
-        action=argparse.BooleanOptionalAction,
-        default=None,
-        help="write weights next to synapses (default: nets of <= 16 synapses)",
-    )
-    draw.add_argument("--gif", metavar="GIF", help="also animate activity over a run")
-    draw.add_argument(
-        "--trace",
-        metavar="NPY",
-        help="recorded outputs for --gif (steps x neurons .npy); without it the "
-        "net runs --steps updates from reset under --input values",
-    )
-    draw.add_argument("--steps", type=int, default=60, help="updates for --gif (default 60)")
-    draw.add_argument(
-        "--input",
-        action="append",
-        default=[],
-        metavar="ID_OR_LABEL=VALUE",
-        help="constant input value for --gif (repeatable; others are 0)",
-    )
-    draw.add_argument("--fps", type=int, default=10, help="GIF frames per second (default 10)")
-    draw.set_defaults(func=cmd_draw)
-
-
-def _add_constant_inputs(parser: argparse.ArgumentParser) -> None:
+def _addinput_settings(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--input",
         action="append",
@@ -218,14 +180,6 @@ def _trial(args: argparse.Namespace):
     from analysis.experiments import Trial
 
     return Trial(world=args.world, scenario=args.scenario, steps=args.steps, seed=args.seed)
-
-
-def _constant_inputs(net: Net, pairs: list[str]) -> dict[str, float]:
-    settings = parse_settings(pairs, "--input")
-    for ref in settings:
-        if net.neuron(ref).role != "input":
-            raise InputError(f"--input {ref!r}: neuron {net.neuron(ref).id} is not an input neuron")
-    return settings
 
 
 # ---- commands -------------------------------------------------------------------------
@@ -267,7 +221,7 @@ def cmd_dynamics(args: argparse.Namespace) -> int:
 
     net = resolve_net(args.net, args.param)
     found = attractor(
-        net, settings=_constant_inputs(net, args.input), steps=args.steps, tolerance=args.tolerance
+        net, settings=input_settings(net, args.input), steps=args.steps, tolerance=args.tolerance
     )
     if args.json:
         print(json.dumps(found.as_dict()))
@@ -296,7 +250,7 @@ def cmd_scan(args: argparse.Namespace) -> int:
         net,
         axis,
         neuron=args.neuron,
-        settings=_constant_inputs(net, args.input),
+        settings=input_settings(net, args.input),
         steps=args.steps,
         tolerance=args.tolerance,
     )
@@ -392,35 +346,6 @@ def cmd_stimulate(args: argparse.Namespace) -> int:
     return 0
 
 
-def cmd_plot(args: argparse.Namespace) -> int:
-    from analysis.drawing import plot_fitness
-
-    plot_fitness(args.runs, path=args.out)
-    print(f"wrote {args.out}")
-    return 0
-
-
-def cmd_draw(args: argparse.Namespace) -> int:
-    from analysis._figure import check_gif_path
-    from analysis.drawing import animate_activity, draw_net
-
-    net = resolve_net(args.net, args.param)
-    if args.gif:
-        check_gif_path(args.gif)
-    draw_net(net, path=args.out, weights=args.weights)
-    print(f"wrote {args.out}")
-    if args.gif:
-        if args.trace:
-            trace = _load_trace(args.trace)
-        else:
-            from analysis.dynamics import run_constant
-
-            trace = run_constant(net, settings=_constant_inputs(net, args.input), steps=args.steps)
-        animate_activity(net, trace, args.gif, fps=args.fps)
-        print(f"wrote {args.gif}")
-    return 0
-
-
 def parse_variation(spec: str) -> tuple[str, Variation]:
     """``weight:S:T``, ``bias:N``, ``input:N`` or ``param:NAME`` as (axis name, variation)."""
     kind, _, rest = spec.partition(":")
@@ -437,13 +362,6 @@ def parse_variation(spec: str) -> tuple[str, Variation]:
         f"--vary expects weight:SOURCE:TARGET, bias:NEURON, input:NEURON or param:NAME, "
         f"got {spec!r}"
     )
-
-
-def _load_trace(path: str) -> np.ndarray:
-    try:
-        return np.load(Path(path), allow_pickle=False)
-    except (OSError, ValueError) as err:
-        raise InputError(f"cannot read trace {path}: {err}") from None
 
 
 def _number(value: float | int | None) -> str:

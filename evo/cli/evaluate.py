@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from evo.evaluate import BACKENDS
+from evo.cli.args import add_trial_options, parse_weights
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -72,60 +72,3 @@ def evaluate_command(args: argparse.Namespace) -> int:
     if args.out:
         print(f"wrote {evaluation.write_csv(args.out)}")
     return 0
-
-
-def add_trial_options(
-    parser: argparse.ArgumentParser,
-    *,
-    scenarios: list[str],
-    trials: tuple[str, int],
-    steps: int,
-) -> None:
-    """The options of commands that run nets in trials (``ens3 evaluate``, ``ens3 prune``):
-    world, scenarios, fitness, trials per scenario, lengths, noise, seed, workers."""
-    parser.add_argument(
-        "--world", required=True, help="rail:fore|middle|hind, hexapod, none or none:hexapod"
-    )
-    parser.add_argument(
-        "--world-option",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="world setting, e.g. rail_clearance=-0.04 or ground=soft (repeatable)",
-    )
-    parser.add_argument(
-        "--scenarios",
-        nargs="+",
-        default=scenarios,
-        metavar="NAME",
-        help=f"scenario names or 'all' (default {' '.join(scenarios)})",
-    )
-    parser.add_argument(
-        "--fitness",
-        action="append",
-        default=[],
-        metavar="TERM=WEIGHT",
-        help="fitness term and weight (repeatable; default: the world's, forward_distance=1)",
-    )
-    flag, count = trials
-    parser.add_argument(flag, type=int, default=count, help=f"trials per scenario ({count})")
-    parser.add_argument(
-        "--steps", type=int, default=steps, help=f"counted net steps per trial ({steps})"
-    )
-    parser.add_argument("--warmup", type=int, default=20, help="net steps before counting")
-    parser.add_argument("--noise", type=float, default=0.02, help="sensor/motor noise (0.02)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of noise and terrain draws")
-    parser.add_argument("--jobs", type=int, default=1, help="parallel workers")
-    parser.add_argument("--backend", choices=BACKENDS, default="loky")
-
-
-def parse_weights(items: list[str]) -> dict[str, float] | None:
-    """``--fitness TERM=WEIGHT`` strings as a weight mapping (None: the world's defaults)."""
-    from nets.errors import InputError
-    from nets.seeds import parse_params
-
-    weights = parse_params(items, flag="--fitness")
-    for term, weight in weights.items():
-        if isinstance(weight, bool) or not isinstance(weight, (int, float)):
-            raise InputError(f"--fitness {term}: expected a number as weight, got {weight!r}")
-    return {term: float(weight) for term, weight in weights.items()} or None

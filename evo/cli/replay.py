@@ -48,13 +48,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     replay.add_argument("--gait", metavar="PNG", help="write a footfall diagram here")
     replay.add_argument("--plot", metavar="PNG", help="plot every sensor, motor and neuron")
     replay.set_defaults(func=cmd_replay)
-    from sim.amos_study import register as register_cot
-
-    register_cot(subparsers)
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
-    from analysis._figure import check_gif_path, figure_format
+    from analysis._figure import check_gif_path, figure_format, save_gif
     from nets import resolve_net
     from scenarios import load_scenario
     from sim.executor import run_trial
@@ -104,7 +101,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
         plot_traces(result.trace, path=args.plot, title=f"{args.net} on {args.scenario}")
     if recorder is not None:
-        recorder.save(args.gif, result.net_dt * recorder.every)
+        save_gif(recorder.frames, args.gif, result.net_dt * recorder.every)
     world.close()
     if args.json:
         print(json.dumps({**result.as_dict(), "gait": gait.as_dict()}))

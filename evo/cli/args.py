@@ -1,0 +1,87 @@
+"""Arguments several commands share, so that they mean the same everywhere."""
+
+from __future__ import annotations
+
+import argparse
+
+from analysis.bench import parse_settings
+from evo.evaluate import BACKENDS
+from nets.assignments import parse_assignments
+from nets.errors import InputError
+from nets.model import Net
+
+
+def add_net_argument(parser: argparse.ArgumentParser, name: str = "net", nargs=None) -> None:
+    """The NET argument every command shares: a file or seed:NAME, plus --param."""
+    parser.add_argument(
+        name,
+        nargs=nargs,
+        metavar=name.upper(),
+        help="net file (YAML) or seed:NAME (see 'ens3 seeds')",
+    )
+    parser.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="seed parameter (repeatable), e.g. --param b=2.4",
+    )
+
+
+def input_settings(net: Net, pairs: list[str]) -> dict[str, float]:
+    """``--input ID_OR_LABEL=VALUE`` strings as constant input values, inputs only."""
+    settings = parse_settings(pairs, "--input")
+    for ref in settings:
+        if net.neuron(ref).role != "input":
+            raise InputError(f"--input {ref!r}: neuron {net.neuron(ref).id} is not an input neuron")
+    return settings
+
+
+def add_trial_options(
+    parser: argparse.ArgumentParser,
+    *,
+    scenarios: list[str],
+    trials: tuple[str, int],
+    steps: int,
+) -> None:
+    """The options of commands that run nets in trials (``ens3 evaluate``, ``ens3 prune``):
+    world, scenarios, fitness, trials per scenario, lengths, noise, seed, workers."""
+    parser.add_argument(
+        "--world", required=True, help="rail:fore|middle|hind, hexapod, none or none:hexapod"
+    )
+    parser.add_argument(
+        "--world-option",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="world setting, e.g. rail_clearance=-0.04 or ground=soft (repeatable)",
+    )
+    parser.add_argument(
+        "--scenarios",
+        nargs="+",
+        default=scenarios,
+        metavar="NAME",
+        help=f"scenario names or 'all' (default {' '.join(scenarios)})",
+    )
+    parser.add_argument(
+        "--fitness",
+        action="append",
+        default=[],
+        metavar="TERM=WEIGHT",
+        help="fitness term and weight (repeatable; default: the world's, forward_distance=1)",
+    )
+    flag, count = trials
+    parser.add_argument(flag, type=int, default=count, help=f"trials per scenario ({count})")
+    parser.add_argument(
+        "--steps", type=int, default=steps, help=f"counted net steps per trial ({steps})"
+    )
+    parser.add_argument("--warmup", type=int, default=20, help="net steps before counting")
+    parser.add_argument("--noise", type=float, default=0.02, help="sensor/motor noise (0.02)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of noise and terrain draws")
+    parser.add_argument("--jobs", type=int, default=1, help="parallel workers")
+    parser.add_argument("--backend", choices=BACKENDS, default="loky")
+
+
+def parse_weights(items: list[str]) -> dict[str, float] | None:
+    """``--fitness TERM=WEIGHT`` strings as a weight mapping (None: the world's defaults)."""
+    return parse_assignments(items, "--fitness", numbers=True) or None

@@ -1,0 +1,50 @@
+"""Seed references of a config (``seed:NAME`` with parameters, or net files) as nets."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from evo.config import SeedRef
+from evo.tasks import KINEMATIC_WORLDS, interface_of, interface_world
+from nets import Net, resolve_net
+from nets.edit import set_protected
+from nets.errors import InputError
+from nets.resolve import SEED_PREFIX
+from nets.seeds import seed_spec
+
+
+def resolve_refs(refs: Sequence[SeedRef], *, world: str, key: str, file: str | Path) -> list[Net]:
+    """Build or load the nets ``refs`` name (a seed's ``world`` parameter defaults to
+    ``world``) and check each has ``world``'s sensors and motors; errors name ``key[i]``."""
+    sensors, motors = interface_of(world)
+    nets = []
+    for index, ref in enumerate(refs):
+        where = f"{key}[{index}]"
+        params = dict(ref.params)
+        try:
+            if ref.net.startswith(SEED_PREFIX):
+                spec = seed_spec(ref.net[len(SEED_PREFIX) :])
+                if "world" in spec.defaults and "world" not in params:
+                    params["world"] = (
+                        world if world not in KINEMATIC_WORLDS else interface_world(world)
+                    )
+            elif not Path(ref.net).exists():
+                raise InputError(f"net file {ref.net} not found; expected a net file or seed:NAME")
+            net = resolve_net(ref.net, params)
+        except InputError as err:
+            raise InputError(
+                err.message,
+                file=err.file or file,
+                line=err.line,
+                key=where if err.file is None else err.key,
+            ) from None
+        if len(net.inputs) != len(sensors) or len(net.outputs) != len(motors):
+            raise InputError(
+                f"{ref} has {len(net.inputs)} inputs and {len(net.outputs)} outputs; the "
+                f"{world!r} world needs {len(sensors)} and {len(motors)}",
+                file=file,
+                key=where,
+            )
+        nets.append(set_protected(net) if ref.frozen else net)
+    return nets
