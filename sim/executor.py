@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 
 from nets import CompiledNet, Net, compile_net
@@ -194,6 +195,8 @@ def run_trial(
         _loop(compiled, world, result, trace, physics_steps_per_net_step, on_step)
     except p.error as err:  # a broken simulation is a failed trial, never a crash
         result.failed, result.failure = True, f"pybullet error: {err}"
+    if result.failed:
+        world.discard_scene()  # nothing of a blown-up scene may reach the next trial
     if trace is not None:
         trace.time[:] = (np.arange(steps) + 1) * result.net_dt
         result.trace = trace.trimmed(result.steps_run)
@@ -224,6 +227,10 @@ def _loop(
     logged = 0
     for t in range(steps):
         motors = update(compiled)  # sense -> net step -> act, one compiled call and a servo call
+        if not _finite(motors):  # a NaN target would blow the physics up: the net failed
+            result.failed = True
+            result.failure = NET_FAILURE
+            break
         advance(physics_steps)
         if not keep(t):  # a blown-up step is not kept
             result.failed = True
@@ -253,11 +260,24 @@ def _loop(
     result.carried_distance = sums.carried
 
 
+NET_FAILURE = "the net's outputs went non-finite (NaN)"
+"""Failure text of a trial stopped because the net, not the physics, produced NaN."""
+
+
+@numba.njit(cache=True)
+def _finite(values: np.ndarray) -> bool:
+    """No NaN among ``values`` (an infinite output is clipped to the servo range, as any)."""
+    for value in values:
+        if value != value:
+            return False
+    return True
+
+
 def _failure(world: World, lowest: float) -> str:
     if not np.all(np.isfinite(world.joint_velocities)) or not np.all(
         np.isfinite(world.body_position)
     ):
-        return "physics produced NaN"
+        return "the physics went non-finite (NaN)"
     if np.abs(world.joint_velocities).max() >= MAX_JOINT_VELOCITY:
         return f"joint velocity beyond {MAX_JOINT_VELOCITY:g} rad/s"
     return "robot fell through the ground"

@@ -40,7 +40,9 @@ class TrialSums:
     angle_sq: np.ndarray
     contact_steps: np.ndarray
     jerk_sum: float
-    """Sum over steps of sum over motors of |m(t) - 2 m(t-1) + m(t-2)|."""
+    """Sum over steps of sum over motors of |m(t) - 2 m(t-1) + m(t-2)|, the net's outputs
+    clipped to the motor range [-1, 1] (a linear output neuron may leave it, the servo
+    cannot), so the term is finite for every trial that did not fail."""
     height_sum: float
     support_sum: float
     """Sum over steps of min(1, body height / standing height)."""
@@ -178,7 +180,8 @@ def _keep(
         if not frames[foot, 2] > lowest:
             return False
     log_joints[t] = joints
-    log_motors[t + 2] = motors
+    for j in range(motors.shape[0]):  # the outputs as the servos take them: within [-1, 1]
+        log_motors[t + 2, j] = min(1.0, max(-1.0, motors[j]))
     log_contacts[t] = contacts
     log_body[t + 1] = body
     return True

@@ -19,6 +19,7 @@ pybullet calls.
 
 from __future__ import annotations
 
+import math
 import os
 import typing
 from collections.abc import Callable, Mapping
@@ -328,7 +329,7 @@ class World:
             self._draw_noise()
         c = self.client
         loose = self.options.ground == "loose"  # grains move: rebuilt for every trial
-        if self.terrain is None or self.scenario != scenario or loose:
+        if self.terrain is None or self.scenario != scenario or loose or not self._scene_sound():
             p.resetSimulation(physicsClientId=c)
             self._setup_engine()
             self.shapes = ShapeCache(c)
@@ -367,6 +368,24 @@ class World:
             self.vaam.reset()
         self._start_servos()
         self._read_state()
+
+    def discard_scene(self) -> None:
+        """Forget the scene, so the next :meth:`reset` rebuilds it from scratch. The
+        executor calls this after a failed trial: a blown-up robot can leave the terrain's
+        poses NaN, and a scene reused from there would spoil every later trial."""
+        self.terrain = None
+        self.scenario = None
+
+    def _scene_sound(self) -> bool:
+        """Every terrain body's pose finite (what a blow-up can leave behind)."""
+        assert self.terrain is not None
+        for body in self.terrain.bodies:
+            position, orientation = p.getBasePositionAndOrientation(
+                body, physicsClientId=self.client
+            )
+            if not all(math.isfinite(v) for v in (*position, *orientation)):
+                return False
+        return True
 
     def _configure_robot(self) -> None:
         c, robot, morph = self.client, self.robot, self.morph
