@@ -1,17 +1,13 @@
-"""The study behind ``ens3 cot``: the AMOS MNN's nine gaits on hexapod:amos, per ground: speed,
-stepping,
-gait indices and cost of transport (Xiong et al. 2015 eq. 14, Fig. 14).
+"""The study behind ``ens3 cot``: the AMOS MNN's nine gaits on hexapod:amos, per ground:
+speed, stepping, gait indices and cost of transport (Xiong et al. 2015 eq. 14, Fig. 14).
 
 Per trial: P_avg = mean over the counted net steps of sum_j |torque_j x velocity_j| (the
 executor's ``energy`` over the counted time; joint states sampled once per net step),
 v_avg = the executor's ``mean_speed`` (forward, x), COT = P_avg / (m g v_avg) with m the
 simulated mass. COT is reported only for a robot that went forward (v_avg > 1 mm/s).
-Stepping is read from the AMOS foot sensors (the noise-free ``foot_readings``, 1 at
-touch, 0 beyond 5 mm) with hysteresis, see :func:`stance_from_readings`;
-``analysis.gait.analyse_gait`` gives frequency and indices with a 0.04 s flicker
-filter (the MNN's swing lasts only 0.07 s at mi 0.18, so the analysis' default 0.25 s
-would erase every step of the fast gaits).
-"""
+Stepping is the trial's own gait (:attr:`~sim.executor.TrialResult.gait`): the one stance
+detector (:mod:`sim.stance`) on the foot readings of every physics step, as in
+``ens3 replay``."""
 
 from __future__ import annotations
 
@@ -54,49 +50,8 @@ class GaitRun:
     """VAAM only: the same for the FTi joints."""
 
 
-def stance(contacts: np.ndarray, gap: int = 2) -> np.ndarray:
-    """Foot contacts with swing gaps of at most ``gap`` steps filled (contact chatter)."""
-    result = np.asarray(contacts, dtype=bool).copy()
-    for leg in range(result.shape[1]):
-        column = result[:, leg]
-        on = np.flatnonzero(column)
-        for a, b in zip(on[:-1], on[1:], strict=True):
-            if 1 < b - a <= gap + 1:
-                column[a:b] = True
-    return result
-
-
-STANCE_ON = 0.5
-"""A foot enters stance when its sensor reads more than this (within 2.5 mm)..."""
-STANCE_OFF = 0.0
-"""...and leaves it only when the reading falls to this (lifted beyond the 5 mm range)."""
-MIN_PHASE = 0.04
-"""Seconds: shorter swing or stance phases are flicker (two net steps)."""
-
-
-def stance_from_readings(
-    readings: np.ndarray, on: float = STANCE_ON, off: float = STANCE_OFF
-) -> np.ndarray:
-    """Stance (True) per step and leg from foot sensor readings, with hysteresis.
-
-    A step is a foot lifted clear of the ground and set down again: a stance foot that
-    rocks by a few millimetres while the other legs share the load (rigid legs on rigid
-    ground) stays in stance until its reading drops to ``off``, and a swinging foot
-    grazing the ground does not stand until the reading exceeds ``on``."""
-    readings = np.asarray(readings, dtype=float)
-    out = np.zeros(readings.shape, dtype=bool)
-    if readings.size == 0:
-        return out
-    state = readings[0] > on
-    for t, row in enumerate(readings):
-        state = np.where(state, row > off, row > on)
-        out[t] = state
-    return out
-
-
 def run_gait(world, mi: float, repeat: int, *, steps: int, warmup: int, ground: str) -> GaitRun:
     """One MNN trial at gait ``mi`` in ``world`` (seed = repeat)."""
-    from analysis.gait import analyse_gait
     from nets import seed_net
     from sim.executor import run_trial
 
@@ -108,12 +63,7 @@ def run_gait(world, mi: float, repeat: int, *, steps: int, warmup: int, ground: 
     weight = world.morph.total_mass * world.options.gravity
     speed = result.mean_speed
     cot = power / (weight * speed) if speed > 1e-3 else float("nan")
-    gait = analyse_gait(
-        stance_from_readings(trace.foot_readings[warmup:]),
-        trace.leg_labels,
-        result.net_dt,
-        min_phase=MIN_PHASE,
-    )
+    gait = result.gait
 
     def index(value):
         return float("nan") if value is None else float(value)

@@ -19,6 +19,8 @@ from nets import CompiledNet, Net, compile_net
 from nets.errors import InputError
 from scenarios import ResolvedScenario, Scenario, load_scenario
 from sim._pybullet import pybullet as p
+from sim.gait import GaitReport, gait_of_stance, touchdowns
+from sim.stance import detect_stance
 from sim.trace import Trace
 from sim.trial_log import TrialLog
 from sim.world import World, shared_world
@@ -77,6 +79,23 @@ class TrialResult:
     steps_run: int = 0
     foot_contact_fraction: dict[str, float] = field(default_factory=dict)
     """Per leg label: the fraction of counted steps with the foot touching terrain."""
+    step_frequency: float = 0.0
+    """Steps (touchdowns) per second, mean over legs (:mod:`sim.stance` on the foot
+    readings of every physics step, :func:`sim.gait.step_frequency`)."""
+    stride_length: float = 0.0
+    """Body advance per step (ul): forward_distance over the mean number of touchdowns
+    per leg (0 without steps)."""
+    duty_factor: float = 0.0
+    """Share of the counted time in stance, mean over legs."""
+    joint_amplitude: float = 0.0
+    """Share of each joint's range the trial used (max - min of its angle over the
+    counted steps, over the range), mean over joints."""
+    tc_amplitude: float = 0.0
+    """joint_amplitude of the thorax-coxa (forward-backward) joints alone."""
+    gait: GaitReport | None = None
+    """Per-leg stepping statistics and coordination indices of the counted steps."""
+    stance: np.ndarray | None = None
+    """Stance per physics step of the counted steps and per leg (what the gait counts)."""
     trace: Trace | None = None
 
     @property
@@ -92,6 +111,11 @@ class TrialResult:
             "body_height": self.body_height,
             "support": self.support,
             "carried_distance": self.carried_distance,
+            "step_frequency": self.step_frequency,
+            "stride_length": self.stride_length,
+            "duty_factor": self.duty_factor,
+            "joint_amplitude": self.joint_amplitude,
+            "tc_amplitude": self.tc_amplitude,
             "fallen": float(self.fallen),
             "stuck": float(self.stuck),
             "failed": float(self.failed),
@@ -124,6 +148,7 @@ class TrialResult:
             "failure": self.failure,
             "fitness_terms": self.fitness_terms,
             "foot_contact_fraction": dict(self.foot_contact_fraction),
+            "gait": None if self.gait is None else self.gait.as_dict(),
         }
 
 
@@ -222,6 +247,8 @@ def _loop(
         lowest=lowest,
     )
     log.start(world.body_position)
+    readings = np.zeros((steps * physics_steps, len(world.legs)))
+    world.log_readings(readings)
     update, advance = world.update, world.step
     keep = log.keeper(world.state, world.net_motors, world.foot_contacts)
     logged = 0
@@ -258,6 +285,35 @@ def _loop(
     )
     result.support = sums.support_sum / counted
     result.carried_distance = sums.carried
+    world.log_readings(None)
+    _gait_terms(world, result, log.angles[min(warmup, logged) : logged], readings, physics_steps)
+    if trace is not None:
+        trace.fine_readings = readings[: logged * physics_steps]
+        trace.fine_dt = world.options.time_step
+
+
+def _gait_terms(
+    world: World, result: TrialResult, angles: np.ndarray, readings: np.ndarray, physics_steps: int
+) -> None:
+    """Stepping, stride, duty factor and joint amplitudes of the counted steps."""
+    first = min(result.warmup, result.steps_run) * physics_steps
+    fine = readings[first : first + len(angles) * physics_steps]
+    dt = world.options.time_step
+    result.stance = detect_stance(fine / world.morph.foot.sensor_full_reading, dt)
+    labels = tuple(spec.label for spec in world.legs)
+    result.gait = gait_of_stance(result.stance, labels, dt)
+    frequencies = list(result.gait.step_frequency.values())
+    result.step_frequency = float(np.mean(frequencies)) if frequencies else 0.0
+    result.duty_factor = float(np.mean(list(result.gait.duty_factor.values()))) if labels else 0.0
+    steps_per_leg = float(
+        np.mean([len(touchdowns(result.stance[:, k])) for k in range(len(labels))])
+    )
+    result.stride_length = result.forward_distance / steps_per_leg if steps_per_leg else 0.0
+    if len(angles):
+        used = (angles.max(axis=0) - angles.min(axis=0)) / (world.joint_high - world.joint_low)
+        result.joint_amplitude = float(np.mean(used))
+        tc = [k for k, slot in enumerate(world.joint_slots) if slot is not None and slot[1] == 0]
+        result.tc_amplitude = float(np.mean(used[tc])) if tc else 0.0
 
 
 NET_FAILURE = "the net's outputs went non-finite (NaN)"

@@ -37,6 +37,11 @@ class Trace:
     """With the VAAM layer: the forward models' predicted foot force (eq. 10)."""
     vaam_stance: np.ndarray | None = None
     """With the VAAM layer: the legs it treats as in stance (TC command falling)."""
+    fine_readings: np.ndarray | None = None
+    """Noise-free foot readings after every physics step (physics steps x legs): what the
+    stance detector counts steps from (:mod:`sim.stance`)."""
+    fine_dt: float = 0.0
+    """Seconds between rows of ``fine_readings`` (the physics step)."""
 
     @property
     def stiffness_labels(self) -> tuple[str, ...]:
@@ -105,6 +110,8 @@ class Trace:
             arrays[name] = None if value is None else value[:steps]
         return Trace(
             **arrays,
+            fine_readings=self.fine_readings,
+            fine_dt=self.fine_dt,
             sensor_labels=self.sensor_labels,
             motor_labels=self.motor_labels,
             neuron_labels=self.neuron_labels,

@@ -157,6 +157,8 @@ class World:
             self.client = p.connect(p.DIRECT)
         self.shapes = ShapeCache(self.client)
         self.terrain: Terrain | None = None
+        self._reading_log: np.ndarray | None = None
+        self._reading_row = 0
         self.robot: RobotHandle | None = None
         self.scenario: ResolvedScenario | None = None
         self.feet_sensors = FootSensors(self.client, morph, len(legs))
@@ -558,23 +560,42 @@ class World:
     def step(self, n: int = 10) -> None:
         """Advance ``n`` physics steps, then read the state once.
 
-        With the VAAM layer ``foot_forces`` is the mean over the ``n`` physics steps (a
-        force sensor integrates; the last step alone flickers between 0 and twice the
-        load as rigid feet share the weight)."""
+        With a :meth:`log_readings` buffer the state is read after every physics step and
+        the foot readings go into the buffer's next rows (what the stance detector counts
+        steps from: queries do not change the simulation). With the VAAM layer
+        ``foot_forces`` is the mean over the ``n`` physics steps (a force sensor
+        integrates; the last step alone flickers between 0 and twice the load as rigid
+        feet share the weight)."""
         c = self.client
-        if self.vaam is not None and n > 1:
-            total = np.zeros(len(self.legs))
-            for _ in range(n - 1):
+        log = self._reading_log
+        vaam = self.vaam is not None and n > 1
+        if log is None and not vaam:
+            for _ in range(n):
                 p.stepSimulation(physicsClientId=c)
-                total += self._per_foot(self._query_contacts())[1]
-            p.stepSimulation(physicsClientId=c)
             self._read_state()
+            return
+        total = np.zeros(len(self.legs))
+        for k in range(n):
+            p.stepSimulation(physicsClientId=c)
+            if log is not None:
+                self._read_state()
+                log[self._reading_row] = self.foot_readings
+                self._reading_row += 1
+                if k < n - 1:
+                    total += self.foot_forces
+            elif k < n - 1:
+                total += self._per_foot(self._query_contacts())[1]
+        if log is None:
+            self._read_state()
+        if vaam:
             self.foot_forces += total
             self.foot_forces /= n
-            return
-        for _ in range(n):
-            p.stepSimulation(physicsClientId=c)
-        self._read_state()
+
+    def log_readings(self, buffer: np.ndarray | None) -> None:
+        """Write the foot readings after every physics step into ``buffer``'s rows (physics
+        steps x legs), from its first row on; None stops logging."""
+        self._reading_log = buffer
+        self._reading_row = 0
 
     def _per_foot(self, found: tuple) -> tuple[tuple[bool, ...], tuple[float, ...]]:
         """Per foot, from ``found`` (``getContactPoints`` of the robot): whether it touches

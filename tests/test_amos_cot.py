@@ -7,12 +7,7 @@ import csv
 import numpy as np
 import pytest
 
-from analysis.amos_study import GAITS, stance, sweep
-
-
-def test_stance_fills_short_contact_gaps_only():
-    contacts = np.array([[1, 0, 1, 0, 0, 0, 1]], dtype=bool).T
-    assert stance(contacts, gap=2)[:, 0].tolist() == [1, 1, 1, 0, 0, 0, 1]
+from analysis.amos_study import GAITS, sweep
 
 
 def test_the_mnn_walks_on_hard_and_on_soft_ground():

@@ -64,10 +64,9 @@ def test_footfall_diagram_is_written(tmp_path):
 
 
 def test_flicker_of_a_standing_foot_is_not_stepping():
-    standing = np.ones((200, 6), dtype=bool)
+    standing = np.ones((2000, 6), dtype=bool)  # contacts at the physics rate, 100 Hz
     standing[5::20] = False  # one-sample dropouts ...
-    standing[12::20] = False  # ... and two-sample ones (0.2 s at 10 Hz)
-    standing[13::20] = False
-    report = analyse_gait(standing, LEGS, dt=0.1)
+    standing[12:15] = False  # ... and a three-sample one (0.03 s, under the 0.04 s phase)
+    report = analyse_gait(standing, LEGS, dt=0.01)
     assert all(f == 0.0 for f in report.step_frequency.values())
     assert all(d == 1.0 for d in report.duty_factor.values())

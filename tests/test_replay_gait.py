@@ -3,8 +3,13 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 from matplotlib.image import imread
+
+DATA = Path(__file__).parent / "data"
+"""Nets kept for tests: ``shuffling_fore.yaml`` is the fore leg shipped before the
+thesis-method legs (2 quick steps a second, foot down one net step in five)."""
 
 
 def test_replay_json_has_a_gait_object_per_leg(cli, tmp_path):
@@ -53,3 +58,32 @@ def test_standing_hexapod_takes_no_steps(cli):
     assert len(gait["step_frequency"]) == 6
     assert max(gait["step_frequency"].values()) == 0.0
     assert min(gait["duty_factor"].values()) > 0.95
+
+
+def test_replay_and_cot_count_the_same_amos_tripod(cli, tmp_path):
+    from analysis.amos_study import run_gait
+    from sim import make_world
+
+    world = make_world("hexapod:amos")
+    study = run_gait(world, 0.18, 0, steps=500, warmup=200, ground="hard")
+    world.close()
+    args = ["seed:amos-mnn", "--param", "mi=0.18", "--param", "world=hexapod:amos"]
+    result = cli(
+        "replay", *args, "--world", "hexapod:amos", "--steps", "500", "--warmup", "200", "--json"
+    )
+    gait = json.loads(result.stdout)["gait"]
+    frequency = sum(gait["step_frequency"].values()) / 6
+    assert abs(gait["tripod_index"] - study.tripod_index) < 0.05
+    assert abs(frequency - study.step_frequency) < 0.05
+    assert gait["tripod_index"] > 0.6 and 1.2 < frequency < 2.2  # the MNN's fast tripod
+
+
+def test_the_rail_fore_leg_quick_steps_are_counted():
+    from nets import load_net
+    from sim import run_trial
+
+    result = run_trial(load_net(DATA / "shuffling_fore.yaml"), "rail:fore", "flat", 200, seed=0)
+    # foot down one net step in five, twice a second: every touchdown counts
+    assert 1.5 < result.step_frequency < 2.5
+    assert 0.1 < result.duty_factor < 0.5
+    assert result.stride_length > 0

@@ -98,9 +98,9 @@ def test_wave_gait_at_low_mi_and_tripod_at_high_mi(gaits):
     assert all(run.speed > 0.003 and not run.fallen for run in gaits.values())
 
 
-def test_stance_from_readings_ignores_rocking_feet():
-    from analysis.amos_study import stance_from_readings
+def test_an_amos_stance_foot_rocking_up_4_mm_stays_in_stance():
+    from sim.stance import detect_stance
 
-    # a stance foot rocking to 0.2 (2 mm up) stays in stance; lifting to 0 is a swing
-    readings = np.array([[1.0, 0.2, 0.8, 0.0, 0.0, 0.3, 0.9, 1.0]]).T
-    assert stance_from_readings(readings)[:, 0].tolist() == [1, 1, 1, 0, 0, 0, 1, 1]
+    # AMOS readings: 1 at touch, 0 beyond 5 mm; 0.2 is 4 mm up, held for 0.1 s
+    readings = np.repeat([1.0, 0.2, 0.8, 0.0, 0.0, 0.3, 0.9, 1.0], 10)
+    assert detect_stance(readings, 0.01)[::10].tolist() == [1, 1, 1, 0, 0, 0, 1, 1]

@@ -104,7 +104,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
         save_gif(recorder.frames, args.gif, result.net_dt * recorder.every)
     world.close()
     if args.json:
-        print(json.dumps({**result.as_dict(), "gait": gait.as_dict()}))
+        print(json.dumps(result.as_dict()))
         return 0
     _print_result(result, args)
     _print_gait(gait)
@@ -115,16 +115,16 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
 
 def _gait(result, footfall_png: str | None):
-    """Gait statistics of the counted steps (after the warm-up); optionally the diagram."""
-    from analysis.gait import analyse_gait, plot_footfall
+    """The trial's gait (counted steps, after the warm-up); optionally its footfall diagram,
+    drawn from the stance the gait statistics count."""
+    from analysis.gait import plot_footfall
 
-    trace = result.trace
-    contacts = trace.foot_contacts[min(result.warmup, len(trace.time)) :]
-    gait = analyse_gait(contacts, trace.leg_labels, result.net_dt)
     if footfall_png:
         title = f"footfall, {result.world} on {result.scenario.name}"
-        plot_footfall(contacts, trace.leg_labels, result.net_dt, footfall_png, title=title)
-    return gait
+        labels = result.gait.legs
+        dt = result.net_dt / max(1, round(result.net_dt / result.trace.fine_dt))
+        plot_footfall(result.stance, labels, dt, footfall_png, title=title)
+    return result.gait
 
 
 def _print_gait(gait) -> None:
