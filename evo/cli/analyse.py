@@ -1,4 +1,4 @@
-"""``ens3 analyse``: hysteresis, dynamics, scan, lesion and stimulation experiments.
+"""``ens3 analyse``: hysteresis, dynamics, scan, lesion, stimulation and mechanism analyses.
 
 Parsing and printing only; every command is one or two library calls.
 """
@@ -145,6 +145,31 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     stimulate.add_argument("--plot", metavar="PNG", help="traces of the manipulated trial")
     stimulate.add_argument("--json", action="store_true", help="print one JSON object")
     stimulate.set_defaults(func=cmd_stimulate)
+
+    mechanism = commands.add_parser(
+        "mechanism",
+        help="open-loop rhythm, closed-loop phases, hysteresis elements, sensor dependence",
+        description=MECHANISM_HELP,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    add_net_argument(mechanism, nargs="+")
+    mechanism.add_argument(
+        "--world",
+        help="world for every net (default: the one each net records; without one, only "
+        "the open loop at zero and the hysteresis loops are measured)",
+    )
+    mechanism.add_argument("--scenario", default="flat", help="scenario (default flat)")
+    mechanism.add_argument("--steps", type=int, default=500, help="net steps per trial (500)")
+    mechanism.add_argument("--warmup", type=int, default=20, help="uncounted net steps (20)")
+    mechanism.add_argument(
+        "--repeats", type=int, default=3, help="trials per sensor lesion, seeds SEED+r (3)"
+    )
+    mechanism.add_argument("--seed", type=int, default=0, help="seed of the first trial (0)")
+    mechanism.add_argument(
+        "--snapshots", type=int, default=5, help="recorded moments to hold the sensors at (5)"
+    )
+    mechanism.add_argument("--json", action="store_true", help="print one JSON object")
+    mechanism.set_defaults(func=cmd_mechanism)
 
 
 def _addinput_settings(parser: argparse.ArgumentParser) -> None:
@@ -343,6 +368,64 @@ def cmd_stimulate(args: argparse.Namespace) -> int:
         )
     if args.plot:
         print(f"wrote {args.plot}")
+    return 0
+
+
+MECHANISM_HELP = """\
+How a net walks (analysis.mechanism; one net: its report, several: a line each and the
+thesis-style summary).
+  open loop   sensors held at 0, at their trial means (from reset) and at SNAPSHOTS
+              recorded moments (from the trial's state then); it oscillates if the
+              attractor is no fixed point, a neuron still swings by >= 0.05 and the
+              period is >= 2.5 net steps (no period-2 flicker); class all/some/none:
+              under how many of the three conditions
+  closed loop period of the TC motor (autocorrelation), step frequency, each motor's
+              phase lag behind the TC motor as a share of the period, with its correlation
+  hysteresis  each neuron with self-feedback gain > 1, alone: its other-input sum swept
+              up and down; switch points and width; 'crosses both' if the trial's input
+              sum goes past both switch points
+  sensors     each sensor (or kind, on nets with > 8) held at its trial mean, REPEATS
+              paired trials: change of distance and step frequency, mean [95 % interval];
+              'depends' if an interval excludes 0 and the change is >= 10 % of intact
+"""
+
+
+def cmd_mechanism(args: argparse.Namespace) -> int:
+    from analysis.mechanism import (
+        analyse_mechanism,
+        format_line,
+        format_report,
+        format_summary,
+        summarise,
+        world_of,
+    )
+
+    nets = [(ref, resolve_net(ref, args.param)) for ref in args.net]
+    found = []
+    for ref, net in nets:
+        path = None if ref.startswith("seed:") else ref
+        mechanism = analyse_mechanism(
+            net,
+            args.world or world_of(net, path),
+            scenario=args.scenario,
+            steps=args.steps,
+            warmup=args.warmup,
+            repeats=args.repeats,
+            seed=args.seed,
+            snapshots=args.snapshots,
+        )
+        found.append(mechanism)
+        if len(nets) > 1 and not args.json:
+            print(f"{ref}: {format_line(mechanism)}", flush=True)
+    if args.json:
+        if len(found) == 1:
+            print(json.dumps(found[0].as_dict()))
+        else:
+            refs = [ref for ref, _ in nets]
+            mechanisms = [dict(m.as_dict(), ref=r) for r, m in zip(refs, found, strict=True)]
+            print(json.dumps({"nets": mechanisms, "summary": summarise(found).as_dict()}))
+        return 0
+    print(format_report(found[0]) if len(found) == 1 else format_summary(summarise(found)))
     return 0
 
 
