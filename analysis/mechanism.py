@@ -19,7 +19,8 @@ nets, :func:`summarise`.
     from midline crossings. Under *recorded*, the net oscillates if it does at any
     snapshot.
 (b) **Closed loop.** In the intact trial (repeat 0) the period of the reference motor
-    (the first thorax-coxa motor) is the lag of the highest autocorrelation peak after
+    (the thorax-coxa motor with the clearest rhythm, i.e. the highest autocorrelation
+    peak; the first one if none has a rhythm) is the lag of the highest autocorrelation peak after
     the autocorrelation first turns negative (counted steps only; ``None`` if that peak
     is below 0.3 or the motor is flat). Each other motor's phase is the lag, as a share
     of the period in [0, 1), at which its correlation with the reference peaks (it lags
@@ -105,12 +106,14 @@ class ClosedLoop:
     """Rhythm and phase relations of the intact trial (repeat 0)."""
 
     reference: str
-    """Motor the period and phases refer to (the first thorax-coxa motor)."""
+    """Motor the period and phases refer to (the TC motor with the clearest rhythm)."""
     period: float | None
     """Period of the reference motor in net steps (None: no rhythm found)."""
     period_seconds: float | None
     step_frequency: float
     """Touchdowns per second, mean over legs."""
+    touchdowns_per_cycle: float | None
+    """step_frequency times the motor period: 1 when every motor cycle is one step."""
     forward_distance: float
     phases: Mapping[str, float | None]
     """Per motor: lag behind the reference as a share of the period, in [0, 1)."""
@@ -124,6 +127,7 @@ class ClosedLoop:
             "period": self.period,
             "period_seconds": self.period_seconds,
             "step_frequency": self.step_frequency,
+            "touchdowns_per_cycle": self.touchdowns_per_cycle,
             "forward_distance": self.forward_distance,
             "phases": dict(self.phases),
             "coherence": dict(self.coherence),
@@ -427,19 +431,24 @@ def closed_loop(result: Any, warmup: int) -> ClosedLoop:
     trace = result.trace
     motors = trace.motors[min(warmup, max(0, len(trace.time) - 8)) :]
     labels = tuple(trace.motor_labels)
-    ref = next((k for k, label in enumerate(labels) if "TC" in label), 0)
-    period = rhythm_period(motors[:, ref]) if len(motors) else None
+    candidates = [k for k, label in enumerate(labels) if "TC" in label] or [0]
+    rhythms = {k: rhythm(motors[:, k]) for k in candidates}
+    timed = [k for k in candidates if rhythms[k][0] is not None]
+    ref = max(timed, key=lambda k: rhythms[k][1]) if timed else candidates[0]
+    period = rhythms[ref][0]
     phases: dict[str, float | None] = {}
     coherence: dict[str, float | None] = {}
     for k, label in enumerate(labels):
         phases[label], coherence[label] = (
             phase_lag(motors[:, ref], motors[:, k], period) if period else (None, None)
         )
+    seconds = None if period is None else period * result.net_dt
     return ClosedLoop(
         reference=labels[ref],
         period=period,
-        period_seconds=None if period is None else period * result.net_dt,
+        period_seconds=seconds,
         step_frequency=float(result.step_frequency),
+        touchdowns_per_cycle=None if seconds is None else float(result.step_frequency) * seconds,
         forward_distance=float(result.forward_distance),
         phases=phases,
         coherence=coherence,
@@ -450,26 +459,31 @@ def closed_loop(result: Any, warmup: int) -> ClosedLoop:
 def rhythm_period(signal: np.ndarray, *, min_peak: float = MIN_PERIOD_PEAK) -> float | None:
     """Period in samples: the lag of the highest autocorrelation peak after the
     autocorrelation first turns negative (parabola-refined); None if flat or weak."""
+    return rhythm(signal, min_peak=min_peak)[0]
+
+
+def rhythm(signal: np.ndarray, *, min_peak: float = MIN_PERIOD_PEAK) -> tuple[float | None, float]:
+    """(:func:`rhythm_period`, the autocorrelation at that peak; 0 without a rhythm)."""
     x = np.asarray(signal, dtype=float)
     x = x - x.mean()
     n = len(x)
     energy = float(x @ x)
     if n < 8 or energy <= 1e-9 * n or np.std(x) < 1e-3:
-        return None
+        return None, 0.0
     r = np.correlate(x, x, "full")[n - 1 :] / energy
     negative = np.flatnonzero(r < 0.0)
     if negative.size == 0:
-        return None
+        return None, 0.0
     lo, hi = int(negative[0]), n // 2
     if hi <= lo + 1:
-        return None
+        return None, 0.0
     k = lo + int(np.argmax(r[lo:hi]))
     if r[k] < min_peak or k in (lo, hi - 1):
-        return None
+        return None, 0.0
     a, b, c = r[k - 1], r[k], r[k + 1]
     denominator = a - 2 * b + c
     shift = 0.5 * (a - c) / denominator if denominator != 0 else 0.0
-    return float(k + shift)
+    return float(k + shift), float(r[k])
 
 
 def phase_lag(
@@ -767,9 +781,14 @@ def format_report(mechanism: Mechanism) -> str:
         c = m.closed_loop
         seconds = "" if c.period_seconds is None else f" ({c.period_seconds:.3g} s)"
         failed = ", FAILED" if c.failed else ""
+        per_cycle = (
+            ""
+            if c.touchdowns_per_cycle is None
+            else f" ({c.touchdowns_per_cycle:.2g} touchdowns per cycle)"
+        )
         lines.append(
             f"closed loop: period {_steps(c.period)} steps{seconds} of {c.reference}, "
-            f"step frequency {c.step_frequency:.3g} Hz, forward distance "
+            f"step frequency {c.step_frequency:.3g} Hz{per_cycle}, forward distance "
             f"{c.forward_distance:.3g} ul{failed}"
         )
         for label, phase in c.phases.items():

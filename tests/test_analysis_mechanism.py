@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import replace
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -11,6 +12,7 @@ import pytest
 from analysis.hysteresis import single_neuron, single_neuron_switches
 from analysis.mechanism import (
     analyse_mechanism,
+    closed_loop,
     format_report,
     format_summary,
     held_open_loop,
@@ -90,6 +92,22 @@ def test_rhythm_period_and_phase_lag_of_shifted_sines():
     phase, coherence = phase_lag(reference, later, period)
     assert phase == pytest.approx(0.25, abs=0.02) and coherence > 0.99
     assert rhythm_period(np.full(400, 0.3)) is None
+
+
+def test_closed_loop_refers_to_the_tc_motor_with_the_clearest_rhythm():
+    t = np.arange(300)
+    noise = np.random.default_rng(0).normal(size=300)
+    sine = np.sin(2 * np.pi * t / 12)
+    motors = np.column_stack([noise, sine, np.roll(sine, 3)])
+    labels = ("R1.TC", "R2.TC", "R2.CTr")
+    trace = SimpleNamespace(time=t * 0.1, motors=motors, motor_labels=labels)
+    result = SimpleNamespace(
+        trace=trace, net_dt=0.1, step_frequency=0.8, forward_distance=1.0, failed=False
+    )
+    walk = closed_loop(result, warmup=0)
+    assert walk.reference == "R2.TC" and walk.period == pytest.approx(12, abs=0.2)
+    assert walk.phases["R2.CTr"] == pytest.approx(0.25, abs=0.02)
+    assert walk.touchdowns_per_cycle == pytest.approx(0.8 * 1.2, abs=0.02)
 
 
 def test_oscillator_motors_keep_a_marked_phase_relation(oscillator):
