@@ -325,8 +325,8 @@ def analyse_mechanism(
         "min_period": min_period,
     }
     zero = np.zeros(len(net.inputs))
-    held = {"min_period": min_period}
-    open_loop = [held_open_loop(net, zero, ZERO, open_steps, min_amplitude, **held)]
+    limits = {"steps": open_steps, "min_amplitude": min_amplitude, "min_period": min_period}
+    open_loop = [held_open_loop(net, zero, ZERO, **limits)]
     if world is None:
         elements = tuple(hysteresis_elements(net))
         return Mechanism(
@@ -354,19 +354,13 @@ def analyse_mechanism(
     counted = slice(min(warmup, len(trace.time) - 1), len(trace.time))
     inputs = [net.index_of(n.id) for n in net.inputs]
     means = trace.neurons[counted, inputs].mean(axis=0)
-    open_loop.append(held_open_loop(net, means, MEAN, open_steps, min_amplitude, **held))
+    open_loop.append(held_open_loop(net, means, MEAN, **limits))
     start, stop = counted.start, len(trace.time)
     moments = np.linspace(start, stop - 1, snapshots).round().astype(int) if snapshots else []
     for t in dict.fromkeys(int(m) for m in moments):
         open_loop.append(
             held_open_loop(
-                net,
-                trace.neurons[t, inputs],
-                f"{RECORDED}@{t}",
-                open_steps,
-                min_amplitude,
-                state=trace.neurons[t],
-                **held,
+                net, trace.neurons[t, inputs], f"{RECORDED}@{t}", state=trace.neurons[t], **limits
             )
         )
     return Mechanism(

@@ -20,6 +20,7 @@ from analysis.mechanism import (
     other_inputs,
     phase_lag,
     rhythm_period,
+    sensor_groups,
     summarise,
     world_of,
 )
@@ -182,6 +183,28 @@ def test_stick_insect_depends_on_its_foot_sensor_and_not_on_unconnected_ones(sti
     for unconnected in ("CTr-angle", "FTi-angle"):  # read by copy neurons that drive nothing
         assert effects[unconnected].distance_change == 0 and not effects[unconnected].depends
     assert stick_insect.dependencies == ("foot",)
+
+
+def test_many_sensors_are_lesioned_by_kind_over_the_legs():
+    net = resolve_net("configs/nets/hexapod_coevolved.yaml")
+    labels = [f"{leg}.{kind}" for leg in ("R1", "R2", "R3", "L1", "L2", "L3")
+              for kind in ("TC-angle", "CTr-angle", "FTi-angle", "foot")]  # fmt: skip
+    groups = sensor_groups(net, labels)
+    assert list(groups) == ["TC-angle", "CTr-angle", "FTi-angle", "foot"]
+    assert all(len(members) == 6 for members in groups.values())
+    assert sorted(i for members in groups.values() for i in members) == sorted(
+        n.id for n in net.inputs
+    )
+    amos = resolve_net("seed:amos-mnn", ["world=hexapod:amos"])
+    amos_labels = [*(f"{j}{s}{k}-angle" for j in "TCF" for s in "RL" for k in "123"), "BJ-angle"]
+    amos_labels += [f"{s}{k}.foot" for s in "RL" for k in "123"]
+    assert list(sensor_groups(amos, amos_labels)) == [
+        "T-angle",
+        "C-angle",
+        "F-angle",
+        "BJ-angle",
+        "foot",
+    ]
 
 
 def test_open_loop_oscillator_depends_on_no_sensor(oscillator):
