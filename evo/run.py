@@ -350,8 +350,16 @@ class Evolution:
         if best is not None:
             net = replace(
                 best.net,
+                name=f"{self.store.path.name}-gen{generation}",
+                description=(
+                    f"best of generation {generation} of run {self.store.path.name} "
+                    f"({state.config.world}, seed {state.config.seed}), fitness {best.fitness:.4g}"
+                ),
                 meta={
                     **best.net.meta,
+                    "run": self.store.path.name,
+                    "config": str(self.store / "config.yaml"),
+                    "world": state.config.world,
                     "generation": generation,
                     "individual": best.id,
                     "parent": best.parent,

@@ -29,3 +29,38 @@ def resolve_net(ref: str, params: list[str] | dict[str, Any] | None = None) -> N
                 f"{err.message}; did you mean the seed net {SEED_PREFIX}{ref}?", file=err.file
             ) from None
         raise
+
+
+def recorded_world(net: Net) -> str | None:
+    """The world a net says it was made for: ``meta.world`` (evolved nets), the older
+    ``meta.evolved.world``, or a seed's ``world`` parameter when it names one world
+    (``hexapod:amos``; ``rail`` alone names no leg). None if it records none."""
+    meta = net.meta
+    evolved = meta.get("evolved")
+    params = meta.get("params")
+    for candidate in (
+        meta.get("world"),
+        evolved.get("world") if isinstance(evolved, dict) else None,
+        params.get("world") if isinstance(params, dict) else None,
+    ):
+        if isinstance(candidate, str) and candidate and candidate != "rail":
+            return candidate
+    return None
+
+
+def resolve_for_world(
+    ref: str, params: list[str] | dict[str, Any] | None, world: str | None
+) -> tuple[Net, str]:
+    """The net ``ref`` names and the world to run it in: ``world`` if given (a seed with a
+    ``world`` parameter is built for it unless ``params`` set one), else the world the net
+    records (an InputError if it records none)."""
+    values = dict(params) if isinstance(params, dict) else parse_assignments(params, "--param")
+    if world is not None and ref.startswith(SEED_PREFIX):
+        spec = SEEDS.get(ref[len(SEED_PREFIX) :])
+        if spec is not None and "world" in spec.defaults and "world" not in values:
+            values["world"] = world
+    net = resolve_net(ref, values)
+    chosen = world or recorded_world(net)
+    if chosen is None:
+        raise InputError(f"{ref} records no world; name one with --world", key="--world")
+    return net, chosen

@@ -37,11 +37,27 @@ def log_without_seconds(run_dir) -> list[dict[str, str]]:
     return rows
 
 
+def without_provenance(text: str) -> str:
+    """A net file's text without what names its run directory (name, description, meta
+    run and config), the part two runs of one config in two directories may differ in."""
+    from dataclasses import replace
+
+    from nets import dumps_net, loads_net
+
+    net = loads_net(text)
+    meta = {k: v for k, v in net.meta.items() if k not in ("run", "config")}
+    return dumps_net(replace(net, name="", description="", meta=meta))
+
+
 def assert_same_run(a, b, files=("best.yaml",)) -> None:
-    """Two run directories hold the same run: the same log (wall time aside) and files."""
+    """Two run directories hold the same run: the same log (wall time aside) and files
+    (nets apart from the run directory's name they carry)."""
     assert log_without_seconds(a) == log_without_seconds(b)
     for name in files:
-        assert (Path(a) / name).read_text() == (Path(b) / name).read_text(), name
+        text_a, text_b = (Path(a) / name).read_text(), (Path(b) / name).read_text()
+        if name.endswith(".yaml"):
+            text_a, text_b = without_provenance(text_a), without_provenance(text_b)
+        assert text_a == text_b, name
 
 
 def start_evolve(config_path, out, *, capture: bool = False) -> subprocess.Popen:

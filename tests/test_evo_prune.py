@@ -6,6 +6,7 @@ import math
 from dataclasses import replace
 
 import pytest
+from conftest import without_provenance
 
 from evo.api import evolve
 from evo.configfile import parse_config_text
@@ -178,9 +179,9 @@ def test_the_run_loop_prunes_its_best_net_into_best_pruned_yaml(tmp_path):
         assert score(replace(pruned, meta={})) == pruned.meta["fitness"]
     # deterministic: the same seed gives the same pruned net, with two workers too
     evolve(path, tmp_path / "b", jobs=2)
-    assert (tmp_path / "a" / "best-pruned.yaml").read_text() == (
-        tmp_path / "b" / "best-pruned.yaml"
-    ).read_text()
+    assert without_provenance((tmp_path / "a" / "best-pruned.yaml").read_text()) == (
+        without_provenance((tmp_path / "b" / "best-pruned.yaml").read_text())
+    )
 
 
 @pytest.mark.parametrize(("seed", "evaluations"), [(1, 3), (2, 1)])

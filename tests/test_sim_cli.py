@@ -29,7 +29,9 @@ def test_replay_json_has_the_promised_keys(capsys, tmp_path):
     for key in ("forward_distance", "fitness_terms", "foot_contact_fraction", "failed"):
         assert key in result
     assert result["foot_contact_fraction"].keys() == {"leg"}
-    assert len(trace.read_text().splitlines()) == 41
+    # --steps counts after the 20 warm-up steps, as everywhere; the trace holds both
+    assert len(trace.read_text().splitlines()) == 1 + 20 + 40
+    assert result["steps"] == 60 and result["warmup"] == 20
     assert gif.read_bytes()[:3] == b"GIF"
 
 

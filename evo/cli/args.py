@@ -10,6 +10,46 @@ from nets.assignments import parse_assignments
 from nets.errors import InputError
 from nets.model import Net
 
+WORLD_HELP = (
+    "rail:fore, rail:middle, rail:hind, hexapod, hexapod:amos (+vaam), none or none:hexapod; "
+    "default: the world the net records (an evolved net's meta, a seed's world parameter)"
+)
+
+
+def add_world_argument(parser: argparse.ArgumentParser) -> None:
+    """``--world``, by default the world the net records (see :func:`net_and_world`)."""
+    parser.add_argument("--world", default=None, help=WORLD_HELP)
+
+
+def net_and_world(args: argparse.Namespace, ref: str | None = None):
+    """The command's NET (with ``--param``) and its world (``--world``, else recorded)."""
+    from nets.resolve import resolve_for_world
+
+    return resolve_for_world(ref if ref is not None else args.net, args.param, args.world)
+
+
+STEPS_HELP = "counted net steps per trial, after the warm-up"
+
+
+def add_length_arguments(parser: argparse.ArgumentParser, *, steps: int, warmup: int = 20) -> None:
+    """``--steps`` (counted net steps, after the warm-up: the meaning of a config's
+    ``steps``, in every command) and ``--warmup``."""
+    parser.add_argument("--steps", type=int, default=steps, help=f"{STEPS_HELP} (default {steps})")
+    parser.add_argument(
+        "--warmup",
+        type=int,
+        default=warmup,
+        help=f"net steps before fitness counts (default {warmup})",
+    )
+
+
+def check_lengths(args: argparse.Namespace) -> None:
+    """``--steps`` >= 1 and ``--warmup`` >= 0, or one clear error naming the option."""
+    if args.steps < 1:
+        raise InputError(f"expected an integer >= 1, got {args.steps}", key="--steps")
+    if args.warmup < 0:
+        raise InputError(f"expected an integer >= 0, got {args.warmup}", key="--warmup")
+
 
 def add_net_argument(parser: argparse.ArgumentParser, name: str = "net", nargs=None) -> None:
     """The NET argument every command shares: a file or seed:NAME, plus --param."""
@@ -72,10 +112,7 @@ def add_trial_options(
     )
     flag, count = trials
     parser.add_argument(flag, type=int, default=count, help=f"trials per scenario ({count})")
-    parser.add_argument(
-        "--steps", type=int, default=steps, help=f"counted net steps per trial ({steps})"
-    )
-    parser.add_argument("--warmup", type=int, default=20, help="net steps before counting")
+    add_length_arguments(parser, steps=steps)
     parser.add_argument("--noise", type=float, default=0.02, help="sensor/motor noise (0.02)")
     parser.add_argument("--seed", type=int, default=0, help="seed of noise and terrain draws")
     parser.add_argument("--jobs", type=int, default=1, help="parallel workers")

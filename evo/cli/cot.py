@@ -7,6 +7,7 @@ import csv
 from pathlib import Path
 
 from analysis.amos_study import GAITS, plot, summary, sweep, write_table
+from evo.cli.args import add_length_arguments, check_lengths
 from nets.errors import InputError
 
 
@@ -18,8 +19,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     cot.add_argument("--grounds", default="hard,soft", help="comma list of hard, soft, loose")
     cot.add_argument("--gaits", default=",".join(f"{g:g}" for g in GAITS), help="mi values")
     cot.add_argument("--repeats", type=int, default=1, help="trials per gait and ground")
-    cot.add_argument("--steps", type=int, default=700, help="net steps per trial (50 Hz)")
-    cot.add_argument("--warmup", type=int, default=200, help="net steps not counted")
+    add_length_arguments(cot, steps=500, warmup=200)
     cot.add_argument(
         "--vaam", action="store_true", help="with the VAAM compliance layer (hexapod:amos+vaam)"
     )
@@ -42,11 +42,19 @@ def cmd_cot(args: argparse.Namespace) -> int:
         gaits = tuple(float(g) for g in args.gaits.split(","))
     except ValueError as err:
         raise InputError(f"--gaits: expected numbers, got {args.gaits!r}") from err
-    if args.repeats < 1 or args.steps <= args.warmup:
-        raise InputError("need --repeats >= 1 and --steps > --warmup")
+    check_lengths(args)
+    if args.repeats < 1:
+        raise InputError(f"expected an integer >= 1, got {args.repeats}", key="--repeats")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    runs = sweep(grounds, gaits, args.repeats, steps=args.steps, warmup=args.warmup, vaam=args.vaam)
+    runs = sweep(
+        grounds,
+        gaits,
+        args.repeats,
+        steps=args.steps + args.warmup,
+        warmup=args.warmup,
+        vaam=args.vaam,
+    )
     write_table(runs, out / "runs.csv")
     rows = summary(runs)
     with open(out / "cot.csv", "w", newline="", encoding="utf-8") as handle:

@@ -130,6 +130,15 @@ def format_net(net: Net) -> str:
     )
     if net.description:
         lines.append(net.description)
+    origin = [
+        f"{key} {net.meta[key]:.4g}"
+        if isinstance(net.meta[key], float)
+        else f"{key} {net.meta[key]}"
+        for key in ("world", "run", "generation", "fitness", "config")
+        if key in net.meta
+    ]
+    if origin:
+        lines.append("from: " + ", ".join(origin))
     lines.append("")
     lines.append(f"{'id':>4}  {'role':<6}  {'label':<20}  {'bias':>9}  {'transfer':<8}  prot")
     for n in net.neurons:

@@ -5,22 +5,20 @@ from __future__ import annotations
 import argparse
 import json
 
+from evo.cli.args import (
+    add_length_arguments,
+    add_net_argument,
+    add_world_argument,
+    check_lengths,
+    net_and_world,
+)
 from nets.errors import InputError
-
-WORLD_HELP = "rail:hind, rail:middle, rail:fore, hexapod or hexapod:MORPHOLOGY"
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     replay = subparsers.add_parser("replay", help="run one trial of a net and print its fitness")
-    replay.add_argument("net", metavar="NET", help="net file (YAML) or seed:NAME")
-    replay.add_argument(
-        "--param",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="seed net parameter (repeatable)",
-    )
-    replay.add_argument("--world", required=True, help=WORLD_HELP)
+    add_net_argument(replay)
+    add_world_argument(replay)
     replay.add_argument(
         "--world-option",
         action="append",
@@ -33,10 +31,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         default="flat",
         help="scenario name or YAML file (default flat; see 'ens3 scenarios')",
     )
-    replay.add_argument("--steps", type=int, default=1000, help="net steps (default 1000)")
-    replay.add_argument(
-        "--warmup", type=int, default=20, help="net steps before fitness counts (default 20)"
-    )
+    add_length_arguments(replay, steps=1000)
     replay.add_argument("--seed", type=int, default=0, help="trial seed (default 0)")
     replay.add_argument(
         "--noise", type=float, default=0.02, help="sd of sensor and motor noise (default 0.02)"
@@ -52,18 +47,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def cmd_replay(args: argparse.Namespace) -> int:
     from analysis._figure import check_gif_path, figure_format, save_gif
-    from nets import resolve_net
     from scenarios import load_scenario
     from sim.executor import run_trial
     from sim.render import GifRecorder
     from sim.world import has_display, make_world, parse_world_name
     from sim.world_options import parse_world_options
 
-    parse_world_name(args.world)
-    if args.steps <= args.warmup:
-        raise InputError(
-            f"--steps ({args.steps}) must exceed --warmup ({args.warmup})", key="--steps"
-        )
+    net, world_name = net_and_world(args)
+    parse_world_name(world_name)
+    check_lengths(args)
     if args.gui and not has_display():
         raise InputError(
             "--gui needs a display and none was found (DISPLAY is not set); "
@@ -75,9 +67,8 @@ def cmd_replay(args: argparse.Namespace) -> int:
             figure_format(figure)
     if args.gif:
         check_gif_path(args.gif)
-    net = resolve_net(args.net, args.param)
     scenario = load_scenario(args.scenario)
-    world = make_world(args.world, gui=args.gui, **parse_world_options(args.world_option))
+    world = make_world(world_name, gui=args.gui, **parse_world_options(args.world_option))
     recorder = GifRecorder() if args.gif else None
     on_step = recorder
     if args.gui:
@@ -86,7 +77,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
         net,
         world,
         scenario,
-        args.steps,
+        args.steps + args.warmup,
         args.seed,
         warmup=args.warmup,
         noise=args.noise,
@@ -154,8 +145,9 @@ def _realtime(world, recorder):
 def _print_result(result, args: argparse.Namespace) -> None:
     status = f"FAILED ({result.failure})" if result.failed else "ok"
     print(
-        f"{result.world} on {result.scenario.name}, {result.steps_run} of {result.steps} "
-        f"steps, seed {args.seed}: {status}"
+        f"{result.world} on {result.scenario.name}, "
+        f"{max(0, result.steps_run - result.warmup)} of {args.steps} counted steps "
+        f"(after {result.warmup} warm-up), seed {args.seed}: {status}"
     )
     for key, value in result.fitness_terms.items():
         print(f"  {key:<20} {value:.6g}")
