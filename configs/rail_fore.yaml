@@ -1,29 +1,34 @@
-# One fore leg on the rail over all seven terrain scenarios of thesis Fig. 14.
-# ens3 evolve configs/rail_fore.yaml --jobs 2      (no generation limit: Ctrl-C stops
-# cleanly; switch costs on later through runs/rail_fore/control.yaml, e.g. cost.synapse: 0.01)
+# One fore leg on the rail, evolved by the thesis' method (section 2.1.4):
+# first a high reward for large, smooth, slow swings and little for forward movement,
+# then forward movement weighted up; neuron and synapse costs only once the leg walks;
+# a new rough terrain every trial. Distance counts at a walking pace only
+# (paced_distance: stepping faster than 1.2 /s is discounted), see docs/thesis_method.md.
+#   ens3 evolve configs/rail_fore.yaml --out runs/rail_fore --jobs 2
 world: rail:fore
 seeds: [seed:empty]
-scenarios: [flat, small-obstacles, high-obstacle, step-up, step-down, gap, rough]
-steps: 200
+scenarios: [flat, rough]     # rough is drawn anew for every trial
+steps: 150                   # counted net updates per trial (10 Hz: 15 s)
 warmup: 20
 trials: 1
 noise: 0.02
 seed: 1
-generations: null
+generations: 50
 fitness:
-  forward_distance: 1.0
-  smooth_oscillation: 0.02
-cost:
-  neuron: 0.0                # the thesis let nets grow first and switched costs on later
-  synapse: 0.0
+  paced_distance: {0: 0.2, 15: 1.0}   # little reward for moving forward at first ...
+  tc_amplitude: {0: 0.5, 15: 0.1}     # ... a high one for swinging the leg
+  jerk: -0.3                           # smooth: square flips every step cost
+cost:                                  # free growth first, costs once the leg walks
+  neuron: {0: 0.0, 35: 0.02}
+  synapse: {0: 0.0, 35: 0.005}
 population:
-  size: 35
+  size: 30
   pressure: 0.55
   keep_best: 2
 variation:
-  weight: {probability: 0.3, sigma: {0: 1.0, 100: 0.5}, limit: 20}
+  weight: {probability: 0.3, sigma: {0: 1.0, 30: 0.5}, limit: 20}
   bias: {probability: 0.2, sigma: 0.5, limit: 10}
   insert_synapse: {probability: 0.08, sigma: 1.5}
-  insert_neuron: {probability: 0.04, connectivity: 0.5, max_hidden: 6, sigma: 1.5}
+  insert_neuron: {probability: 0.04, connectivity: 0.5, max_hidden: 3, sigma: 1.5}
   delete_synapse: {probability: 0.04}
   delete_neuron: {probability: 0.04}
+prune: {evaluations: 60, tolerance: 0.03}   # the best net, pruned: best-pruned.yaml

@@ -266,8 +266,11 @@ def config_scorer(
     on_score: Callable[[Net, float], None] | None = None,
 ) -> Score:
     """:func:`trial_scorer` with a run config's world, scenarios, lengths, noise, seed and
-    fitness weights (``config``: an :class:`~evo.config.RunConfig`)."""
+    fitness weights (``config``: an :class:`~evo.config.RunConfig`), as they were in
+    ``generation``: scheduled weights, lengths and noise take that generation's values."""
     from evo.tasks import option_items, weights_of
+
+    config = config.at(generation)
 
     return trial_scorer(
         evaluator,

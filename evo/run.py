@@ -154,7 +154,7 @@ class Evolution:
     def prune_best(self) -> PruneResult | None:
         """Prune the last generation's best net (``prune`` config section) into
         best-pruned.yaml; None if pruning is off or there is no best."""
-        config = self.state.config
+        config = self.state.config.at(self.state.generation)
         if config.prune.evaluations <= 0:
             return None
         result = self.prune(config.prune.evaluations, config)

@@ -31,6 +31,10 @@ BELOW_GROUND = 0.05
 """A foot or the body this far (ul) below the lowest terrain level has fallen through."""
 STUCK_DISTANCE = 0.005
 """A trial moving less than this (ul) forward or backward counts as stuck."""
+PACE = 1.2
+"""Steps per second: the fastest walking pace ``paced_distance`` pays in full (the top of
+the thesis robot's stepping band; its servos swing the TC joint across its range at most
+about 0.6 times a second)."""
 FALLEN_HEIGHT = 0.5
 """The hexapod has fallen when its body sinks below this fraction of its start height."""
 WORST_FITNESS = -1.0e6
@@ -92,6 +96,10 @@ class TrialResult:
     counted steps, over the range), mean over joints."""
     tc_amplitude: float = 0.0
     """joint_amplitude of the thorax-coxa (forward-backward) joints alone."""
+    paced_distance: float = 0.0
+    """forward_distance discounted for stepping faster than PACE: times
+    ``min(1, (PACE / step_frequency)^2)``. Many quick twitches of the joints make distance
+    too; this term pays only for distance made at a walking pace."""
     gait: GaitReport | None = None
     """Per-leg stepping statistics and coordination indices of the counted steps."""
     stance: np.ndarray | None = None
@@ -116,6 +124,7 @@ class TrialResult:
             "duty_factor": self.duty_factor,
             "joint_amplitude": self.joint_amplitude,
             "tc_amplitude": self.tc_amplitude,
+            "paced_distance": self.paced_distance,
             "fallen": float(self.fallen),
             "stuck": float(self.stuck),
             "failed": float(self.failed),
@@ -309,6 +318,8 @@ def _gait_terms(
         np.mean([len(touchdowns(result.stance[:, k])) for k in range(len(labels))])
     )
     result.stride_length = result.forward_distance / steps_per_leg if steps_per_leg else 0.0
+    pace = min(1.0, (PACE / result.step_frequency) ** 2) if result.step_frequency > 0 else 1.0
+    result.paced_distance = result.forward_distance * pace
     if len(angles):
         used = (angles.max(axis=0) - angles.min(axis=0)) / (world.joint_high - world.joint_low)
         result.joint_amplitude = float(np.mean(used))

@@ -255,3 +255,23 @@ def test_ens3_prune_writes_the_pruned_net(tmp_path, cli):
     assert bad.returncode == 2 and "--tolerance" in bad.stderr
     wrong = cli("prune", str(source), "--world", "hexapod")
     assert wrong.returncode == 2 and "world hexapod needs 24 and 18" in wrong.stderr
+
+
+def test_pruning_scores_with_the_weights_scheduled_for_the_pruned_generation(tmp_path):
+    path = tmp_path / "run.yaml"
+    path.write_text(
+        RUN.replace("generations: 4\n", "generations: 3\n")
+        + "fitness:\n  forward_distance: {0: 0.1, 2: 1.0}\n  oscillation: {0: 1.0, 2: 0.0}\n"
+    )
+    state = evolve(path, tmp_path / "a", jobs=1)
+    pruned = loads_net((tmp_path / "a" / "best-pruned.yaml").read_text())
+    winner = next(i for i in state.population if i.id == pruned.meta["individual"])
+    # reevaluate never: the reference is the winner's score from its birth generation
+    assert pruned.meta["unpruned_fitness"] == winner.raw_fitness
+    with Evaluator(1) as evaluator:
+        from evo.prune import config_scorer
+
+        score = config_scorer(evaluator, state.config, winner.born, winner.id)
+        assert score(winner.net) == winner.raw_fitness
+        weights = state.config.at(winner.born).fitness
+        assert weights["forward_distance"] == (1.0 if winner.born >= 2 else 0.1)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pytest
 from matplotlib.image import imread
 
 DATA = Path(__file__).parent / "data"
@@ -87,3 +88,16 @@ def test_the_rail_fore_leg_quick_steps_are_counted():
     assert 1.5 < result.step_frequency < 2.5
     assert 0.1 < result.duty_factor < 0.5
     assert result.stride_length > 0
+    # twice the walking pace: paced_distance pays (1.2 / 2)^2 of the distance
+    pace = (1.2 / result.step_frequency) ** 2
+    assert result.paced_distance == pytest.approx(result.forward_distance * pace)
+    assert result.paced_distance < 0.5 * result.forward_distance
+
+
+def test_a_leg_stepping_at_a_walking_pace_keeps_its_whole_distance():
+    from nets import seed_net
+    from sim import run_trial
+
+    result = run_trial(seed_net("stick-insect"), "rail:hind", "flat", 200, seed=0)
+    assert 0 < result.step_frequency <= 1.2
+    assert result.paced_distance == result.forward_distance > 0
