@@ -103,3 +103,22 @@ def read_robot(
         foot_forces[foot] = forces[foot]
     foot_frames(links, base, angles, frames)
     return read_feet(frames, False, readings, sensor, zones, cast)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def read_readings(
+    base: tuple,
+    angles: tuple,
+    state: np.ndarray,
+    n_feet: int,
+    links: np.ndarray,
+    sensor: np.ndarray,
+    zones: np.ndarray,
+    cast: np.ndarray,
+) -> int:
+    """Only the foot frames and readings of the state buffer, from ``base`` and the joint
+    ``angles`` (as :func:`read_robot` takes them): what the stance detector needs after a
+    physics step that no net step reads. Returns the feet whose rays must be cast."""
+    _, _, _, frames, _, readings = state_views(state, n_feet)
+    foot_frames(links, base, angles, frames)
+    return read_feet(frames, False, readings, sensor, zones, cast)

@@ -60,7 +60,7 @@ from sim.robot import (
     foot_point,
     mid_posture,
 )
-from sim.state_read import read_robot, state_size, state_views
+from sim.state_read import read_readings, read_robot, state_size, state_views
 from sim.terrain import Terrain, build_terrain
 from sim.vaam import VaamLayer
 
@@ -577,14 +577,15 @@ class World:
         total = np.zeros(len(self.legs))
         for k in range(n):
             p.stepSimulation(physicsClientId=c)
+            if vaam and k < n - 1:
+                total += self._per_foot(self._query_contacts())[1]
             if log is not None:
-                self._read_state()
+                if k < n - 1:
+                    self._read_readings()
+                else:
+                    self._read_state()
                 log[self._reading_row] = self.foot_readings
                 self._reading_row += 1
-                if k < n - 1:
-                    total += self.foot_forces
-            elif k < n - 1:
-                total += self._per_foot(self._query_contacts())[1]
         if log is None:
             self._read_state()
         if vaam:
@@ -639,6 +640,17 @@ class World:
             self.foot_contacts,
             self._links,
             *self.feet_sensors.kernel_args,
+        ):
+            self.feet_sensors.cast_marked(self.foot_readings)
+
+    def _read_readings(self) -> None:
+        """The foot readings alone (frames from the joint angles and the base, no contact
+        query): the physics steps between net steps, for the stance detector."""
+        joints = self._query_joints()
+        base = self._query_base()
+        angles = next(zip(*joints, strict=True))
+        if read_readings(
+            base, angles, self.state, len(self.legs), self._links, *self.feet_sensors.kernel_args
         ):
             self.feet_sensors.cast_marked(self.foot_readings)
 

@@ -72,3 +72,35 @@ def test_a_longer_minimum_phase_erases_fast_steps():
 def test_thresholds_must_be_ordered():
     with pytest.raises(ValueError):
         StanceDetector(on=0.2, off=0.5)
+
+
+def test_reading_the_feet_every_physics_step_changes_nothing_in_the_trial(monkeypatch):
+    from nets import seed_net
+    from sim import make_world, run_trial
+    from sim.world import World
+
+    world = make_world("rail:hind")
+    logged = run_trial(seed_net("stick-insect"), world, "small-obstacles", 150, seed=2)
+    monkeypatch.setattr(World, "log_readings", lambda self, buffer: None)
+    plain = run_trial(seed_net("stick-insect"), world, "small-obstacles", 150, seed=2)
+    world.close()
+    gait = {"step_frequency", "stride_length", "duty_factor", "paced_distance"}
+    for term, value in logged.fitness_terms.items():
+        if term not in gait:
+            assert plain.fitness_terms[term] == value, term
+    assert logged.step_frequency > 0 and plain.step_frequency == 0  # no readings, no steps
+
+
+def test_the_fast_foot_reading_between_net_steps_equals_the_full_state_read(monkeypatch):
+    from nets import seed_net
+    from sim import make_world, run_trial
+    from sim.world import World
+
+    world = make_world("hexapod:amos")
+    net = seed_net("amos-mnn", mi=0.18, world="hexapod:amos")
+    fast = run_trial(net, world, "flat", 120, seed=0, record=True)
+    monkeypatch.setattr(World, "_read_readings", World._read_state)
+    full = run_trial(net, world, "flat", 120, seed=0, record=True)
+    world.close()
+    assert np.array_equal(fast.trace.fine_readings, full.trace.fine_readings)
+    assert fast.fitness_terms == full.fitness_terms
