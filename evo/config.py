@@ -15,6 +15,7 @@ from dataclasses import dataclass, field, fields, is_dataclass, replace
 from typing import Any
 
 from evo.schedule import Schedule, value_at
+from nets.connector import COUPLING_MODES
 
 WORLDS_WITHOUT_PHYSICS = ("none", "none:hexapod")
 REEVALUATE_CHOICES = ("always", "average", "never", "elite")
@@ -208,7 +209,6 @@ class SeedRef:
 
 
 PARTNER_CHOICES = ("best", "random", "mean")
-COUPLING_MODES = ("ipsilateral", "any")  # nets.connector.COUPLING_MODES, kept import-free
 
 
 @dataclass(frozen=True, kw_only=True)

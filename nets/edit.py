@@ -113,9 +113,3 @@ def set_protected(net: Net, protected: bool = True) -> Net:
     )
 
 
-def relabel(net: Net, prefix: str) -> Net:
-    """Prefix every label (``R1.`` + label); unlabelled neurons get ``prefix + id``."""
-    return replace(
-        net,
-        neurons=tuple(replace(n, label=f"{prefix}{n.label or n.id}") for n in net.neurons),
-    )

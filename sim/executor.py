@@ -9,7 +9,7 @@ comes from the ``seed`` given, so a trial's result depends on nothing else.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numba
@@ -37,8 +37,6 @@ the thesis robot's stepping band; its servos swing the TC joint across its range
 about 0.6 times a second)."""
 FALLEN_HEIGHT = 0.5
 """The hexapod has fallen when its body sinks below this fraction of its start height."""
-WORST_FITNESS = -1.0e6
-"""What :meth:`TrialResult.fitness` gives a failed trial."""
 
 Seed = int | np.random.SeedSequence | np.random.Generator | None
 
@@ -78,7 +76,8 @@ class TrialResult:
     fallen: bool = False
     stuck: bool = False
     failed: bool = False
-    """The physics blew up; the trial stopped early and scores WORST_FITNESS."""
+    """The physics or the net blew up; the trial stopped early (evaluation scores a failed
+    trial NaN, and an individual with one fails)."""
     failure: str = ""
     steps_run: int = 0
     foot_contact_fraction: dict[str, float] = field(default_factory=dict)
@@ -129,19 +128,6 @@ class TrialResult:
             "stuck": float(self.stuck),
             "failed": float(self.failed),
         }
-
-    def fitness(self, weights: Mapping[str, float]) -> float:
-        """Weighted sum of fitness terms, or WORST_FITNESS for a failed trial."""
-        if self.failed:
-            return WORST_FITNESS
-        terms = self.fitness_terms
-        unknown = [key for key in weights if key not in terms]
-        if unknown:
-            raise InputError(
-                f"unknown fitness term {unknown[0]!r}; expected one of {', '.join(terms)}",
-                key="fitness",
-            )
-        return float(sum(weight * terms[key] for key, weight in weights.items()))
 
     def as_dict(self) -> dict:
         """JSON-ready summary (no traces)."""

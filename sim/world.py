@@ -763,9 +763,6 @@ class HexapodWorld(World):
         return partial(p.getBasePositionAndOrientation, robot.body_id, physicsClientId=self.client)
 
 
-WORLD_KINDS = ("rail", "hexapod")
-
-
 def parse_world_name(name: str) -> tuple[str, str]:
     """('rail', leg type) or ('hexapod', morphology) from 'rail:hind', 'hexapod[:NAME]'."""
     kind, _, arg = str(name).partition(":")

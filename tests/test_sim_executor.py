@@ -8,7 +8,7 @@ import pytest
 from nets import InputError, seed_net
 from scenarios import load_scenario
 from sim import make_world, run_trial, run_trials
-from sim.executor import WORST_FITNESS, child_seed
+from sim.executor import child_seed
 
 STEPS = 120
 
@@ -65,24 +65,23 @@ def test_noise_free_trial_does_not_depend_on_seed(rail, walker):
     assert same(a, b)
 
 
-def test_fitness_terms_are_reported(rail, walker):
-    result = run_trial(walker, rail, "flat", STEPS, seed=0)
+def test_fitness_terms_agree_with_each_other_and_with_the_trial(rail, walker):
+    result = run_trial(walker, rail, "flat", STEPS, seed=0, record=True)
     terms = result.fitness_terms
-    for key in (
-        "forward_distance",
-        "mean_speed",
-        "energy",
-        "smooth_oscillation",
-        "fallen",
-        "stuck",
-        "failed",
-    ):
-        assert key in terms
+    counted_time = (STEPS - result.warmup) * result.net_dt
+    assert terms["mean_speed"] == pytest.approx(terms["forward_distance"] / counted_time)
+    x = result.trace.body_position[:, 0]
+    assert terms["forward_distance"] == pytest.approx(x[-1] - x[result.warmup - 1])
+    assert terms["smooth_oscillation"] == pytest.approx(
+        terms["oscillation"] / (1 + 10 * terms["jerk"])
+    )
+    steps = terms["forward_distance"] / terms["stride_length"]
+    assert steps == pytest.approx(terms["step_frequency"] * counted_time, rel=0.35)
+    assert terms["fallen"] == terms["stuck"] == terms["failed"] == 0.0
     assert result.energy > 0
     assert result.oscillation > 0.1
     assert set(result.foot_contact_fraction) == {"leg"}
     assert 0.0 < result.foot_contact_fraction["leg"] < 1.0
-    assert result.fitness({"forward_distance": 1.0}) == pytest.approx(result.forward_distance)
 
 
 def test_empty_net_is_stuck_and_barely_moves(rail):
@@ -120,7 +119,7 @@ def test_physics_blow_up_ends_trial_as_failed(rail, walker, monkeypatch):
     monkeypatch.setattr(rail, "_read_state", exploding)
     result = run_trial(walker, rail, "flat", STEPS, seed=0)
     assert result.failed and result.steps_run < STEPS
-    assert result.fitness({"forward_distance": 1.0}) == WORST_FITNESS
+    assert result.failure == "the physics went non-finite (NaN)"
 
 
 def test_gap_changes_the_trial_compared_with_flat(rail, walker):

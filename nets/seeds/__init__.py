@@ -83,11 +83,6 @@ SEEDS: dict[str, SeedSpec] = {
 }
 
 
-def register_seed(spec: SeedSpec) -> None:
-    """Add a seed to the registry (used by modules that contribute seeds, e.g. AMOS)."""
-    SEEDS[spec.name] = spec
-
-
 def seed_spec(name: str) -> SeedSpec:
     if name not in SEEDS:
         raise InputError(
