@@ -28,12 +28,28 @@ def read_text(path: str | Path, what: str = "file") -> str:
         raise InputError(f"cannot read {what}: {err}", file=path) from None
 
 
+def file_mode() -> int:
+    """The mode a new file gets under the process' umask (0o644 under umask 022), as
+    ``open`` would give it: colleagues may read a run the umask lets them read."""
+    try:  # Linux says it without changing it (os.umask sets it, for every thread)
+        status = Path("/proc/self/status").read_text()
+        mask = int(
+            next(line for line in status.splitlines() if line.startswith("Umask:")).split()[1], 8
+        )
+    except (OSError, StopIteration, ValueError):
+        mask = os.umask(0)
+        os.umask(mask)
+    return 0o666 & ~mask
+
+
 def write_atomic(path: str | Path, data: str | bytes) -> Path:
-    """Write text (UTF-8) or bytes via a temporary file in the same folder and a rename."""
+    """Write text (UTF-8) or bytes via a temporary file in the same folder and a rename;
+    the file's mode follows the umask (a temporary file is created 0600)."""
     path = Path(path)
     payload = data.encode("utf-8") if isinstance(data, str) else data
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
+        os.fchmod(fd, file_mode())
         with os.fdopen(fd, "wb") as handle:
             handle.write(payload)
             handle.flush()
