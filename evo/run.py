@@ -102,6 +102,8 @@ class Evolution:
         self._last_plot = 0.0
         self.seconds_evaluating = 0.0
         self.seconds_total = 0.0
+        self._timed: list[float] = []
+        """Seconds of each generation recorded in this session (for the ETA)."""
 
     # ---- the loop ------------------------------------------------------------------
     def run(self) -> RunState:
@@ -335,6 +337,7 @@ class Evolution:
             "median_fitness": float(np.median(values)),
             "best_hidden": best.net.size[0] if best else None,
             "best_synapses": best.net.size[1] if best else None,
+            **size_statistics(population),
             "best_id": best.id if best else None,
             "best_age": best.age(generation) if best else None,
             "failed": len(population) - len(alive),
@@ -371,12 +374,26 @@ class Evolution:
         self.write_logs()
         size = f"{row['best_hidden']}/{row['best_synapses']}" if best else "-"
         self.echo(
-            f"gen {generation:4d}  pop {row['population']:3d}  best {row['best_fitness']:9.4g}"
-            f"  mean {row['mean_fitness']:9.4g}  hidden/synapses {size:>7}"
-            f"  {seconds:6.1f} s"
+            f"gen {generation:4d}{self._progress(generation, seconds)}  pop {row['population']:3d}"
+            f"  best {row['best_fitness']:9.4g}  mean {row['mean_fitness']:9.4g}"
+            f"  hidden/synapses {size:>7}  {seconds:6.1f} s{self._eta(generation, seconds)}"
         )
         if time.monotonic() - self._last_plot > PLOT_INTERVAL:
             self.plot()
+
+    def _progress(self, generation: int, seconds: float) -> str:
+        """'/49': the last generation of the limit (nothing without one)."""
+        limit = self.state.config.generations
+        return "" if limit is None else f"/{limit - 1}"
+
+    def _eta(self, generation: int, seconds: float) -> str:
+        """'  eta 12m': the generations left at this session's mean time per generation."""
+        self._timed.append(seconds)
+        limit = self.state.config.generations
+        if limit is None or generation >= limit - 1:
+            return ""
+        left = (limit - 1 - generation) * sum(self._timed) / len(self._timed)
+        return f"  eta {_duration(left)}"
 
     def extend_row(self, row: dict, generation: int) -> None:
         """Hook for engines that log more than one population (see evo.coevolution)."""
@@ -497,3 +514,23 @@ def lineage_row(ind: Individual) -> dict:
         "synapses": ind.net.size[1],
         "fitness": ind.fitness,
     }
+
+
+def _duration(seconds: float) -> str:
+    """'45 s', '12 min', '3.5 h'."""
+    if seconds < 90:
+        return f"{seconds:.0f} s"
+    if seconds < 5400:
+        return f"{seconds / 60:.0f} min"
+    return f"{seconds / 3600:.1f} h"
+
+
+def size_statistics(population: list[Individual]) -> dict[str, float]:
+    """Mean and standard deviation of the population's hidden neurons and synapses."""
+    sizes = np.array([ind.net.size for ind in population], dtype=float).reshape(-1, 2)
+    out = {}
+    for k, part in enumerate(("hidden", "synapses")):
+        values = sizes[:, k] if len(sizes) else np.array([math.nan])
+        out[f"mean_{part}"] = round(float(values.mean()), 3)
+        out[f"sd_{part}"] = round(float(values.std()), 3)
+    return out

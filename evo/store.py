@@ -47,6 +47,10 @@ LOG_COLUMNS = (
     "median_fitness",
     "best_hidden",
     "best_synapses",
+    "mean_hidden",
+    "sd_hidden",
+    "mean_synapses",
+    "sd_synapses",
     "best_id",
     "best_age",
     "failed",
@@ -54,8 +58,9 @@ LOG_COLUMNS = (
     "seconds",
     "island_best",
 )
-"""Fixed log columns; ``best_<term>`` columns for the fitness terms follow. ``island_best``:
-each island's best fitness, space-separated (empty without islands)."""
+"""Fixed log columns; ``best_<term>`` columns for the fitness terms follow. ``mean_`` and
+``sd_`` hidden / synapses: the population's net sizes (failed individuals included).
+``island_best``: each island's best fitness, space-separated (empty without islands)."""
 LINEAGE_COLUMNS = ("id", "parent", "born", "island", "hidden", "synapses", "fitness")
 CHECKPOINT_VERSION = 1
 
