@@ -21,6 +21,27 @@ WORLDS_WITHOUT_PHYSICS = ("none", "none:hexapod")
 REEVALUATE_CHOICES = ("always", "average", "never", "elite")
 
 
+LIMIT = 1.0e6
+"""Upper bound of weights, biases, sigmas and costs: far beyond any useful value (weights
+above ~20 saturate tanh) but finite, so no arithmetic on them overflows."""
+MAX_HIDDEN = 1000
+"""Hidden neurons per net: a dense 1000-neuron net takes 8 MB and about a millisecond a
+step, already 1000 times the thesis' nets."""
+MAX_POPULATION = 10_000
+"""Individuals per generation (and keep_best, islands, pruning evaluations): at ~0.1 s a
+rail trial, 10,000 individuals are about 20 minutes a generation on two cores."""
+MAX_PRESSURE = 100.0
+"""Selection pressure: at 100 only the best individual has offspring; beyond it exp()
+underflows to zero for every other."""
+MAX_STEPS = 100_000
+"""Net steps per trial (and warm-up): 100,000 steps at 10 Hz are 2.8 hours of simulated
+walking; a trial's log then takes about 50 MB."""
+MAX_TRIALS = 1000
+"""Trials per scenario and individual."""
+MAX_GENERATIONS = 10_000_000
+"""Generation limit (and migration interval): a bound that keeps counters exact."""
+
+
 def option(
     default: Any = None,
     *,
@@ -48,9 +69,9 @@ def option(
 class WeightChange:
     probability: float = option(0.3, min=0, max=1)
     """Chance that each unprotected synapse's weight is perturbed."""
-    sigma: float = option(1.0, min=0)
+    sigma: float = option(1.0, min=0, max=LIMIT)
     """Standard deviation of the gaussian weight perturbation."""
-    limit: float = option(20.0, min=0)
+    limit: float = option(20.0, min=0, max=LIMIT)
     """Weights stay in [-limit, limit]: a change that would leave it shrinks |w| instead."""
 
 
@@ -58,9 +79,9 @@ class WeightChange:
 class BiasChange:
     probability: float = option(0.2, min=0, max=1)
     """Chance that each unprotected non-input neuron's bias is perturbed."""
-    sigma: float = option(0.5, min=0)
+    sigma: float = option(0.5, min=0, max=LIMIT)
     """Standard deviation of the gaussian bias perturbation."""
-    limit: float = option(10.0, min=0)
+    limit: float = option(10.0, min=0, max=LIMIT)
     """Biases stay in [-limit, limit] by the same shrink rule as weights (sign kept)."""
 
 
@@ -68,7 +89,7 @@ class BiasChange:
 class InsertSynapse:
     probability: float = option(0.1, min=0, max=1)
     """Chance that each missing allowed synapse (source, target) is added."""
-    sigma: float = option(1.0, min=0)
+    sigma: float = option(1.0, min=0, max=LIMIT)
     """Standard deviation of a new synapse's weight (mean 0)."""
 
 
@@ -78,9 +99,9 @@ class InsertNeuron:
     """One draw per existing neuron: chance that it spawns a new hidden neuron."""
     connectivity: float = option(0.5, min=0, max=1)
     """Chance that the new neuron gets a synapse to, and one from, each other neuron."""
-    max_hidden: int = option(5, min=0)
+    max_hidden: int = option(5, min=0, max=MAX_HIDDEN)
     """No neuron is inserted into a net that already has this many hidden neurons."""
-    sigma: float = option(1.0, min=0)
+    sigma: float = option(1.0, min=0, max=LIMIT)
     """Standard deviation of the new neuron's synapse weights."""
 
 
@@ -124,13 +145,13 @@ class Restrictions:
 
 @dataclass(frozen=True, kw_only=True)
 class Population:
-    size: int = option(35, min=1)
+    size: int = option(35, min=1, max=MAX_POPULATION)
     """Target population size N: the expected number of individuals after selection."""
-    pressure: float = option(0.55, min=0)
+    pressure: float = option(0.55, min=0, max=MAX_PRESSURE)
     """Selection pressure gamma (EvoSun's BirthGamma)."""
     selection: str = option("gap", choices=("gap", "rank"))
     """Poisson means from fitness gaps (EvoSun) or from ranks."""
-    keep_best: int = option(1, min=0)
+    keep_best: int = option(1, min=0, max=MAX_POPULATION)
     """Elitism: the best this many individuals always survive."""
     reevaluate: str = option("always", choices=REEVALUATE_CHOICES)
     """Survivors are evaluated again every generation on new trials ('always', EvoSun),
@@ -140,25 +161,25 @@ class Population:
     they survive, their fitness the mean of all their evaluations ('elite': a lucky first
     score does not keep a net the elite). Single-population runs only: a co-evolution
     evaluates every team afresh."""
-    min_size: int = option(5, min=1)
+    min_size: int = option(5, min=1, max=MAX_POPULATION)
     """Lower bound on the population size; missing places go to the best."""
-    max_size: int = option(100, min=1)
+    max_size: int = option(100, min=1, max=MAX_POPULATION)
     """Upper bound on the population size; surplus places are taken from the worst."""
-    islands: int = option(1, min=1, live=False, schedulable=False)
+    islands: int = option(1, min=1, max=MAX_POPULATION, live=False, schedulable=False)
     """Split the population into this many islands, each selected on its own with an equal
     share of ``size``, ``min_size`` and ``max_size`` (and its own ``keep_best``): separate
     searches, so one that is stuck early does not take the run with it. Single-population
     runs only."""
-    migration_interval: int = option(10, min=1, schedulable=False)
+    migration_interval: int = option(10, min=1, max=MAX_GENERATIONS, schedulable=False)
     """With islands: every this many generations each island receives a copy of the best
     net of the island before it (a ring), evaluated as a newcomer."""
 
 
 @dataclass(frozen=True, kw_only=True)
 class Cost:
-    neuron: float = option(0.0, min=0)
+    neuron: float = option(0.0, min=0, max=LIMIT)
     """Fitness cost per hidden neuron (EvoSun's constructor default was 2.5)."""
-    synapse: float = option(0.0, min=0)
+    synapse: float = option(0.0, min=0, max=LIMIT)
     """Fitness cost per synapse (EvoSun's constructor default was 4.5)."""
     relative: bool = option(False)
     """Charge the costs as shares of the raw fitness's magnitude (0.01: a synapse must buy
@@ -183,7 +204,7 @@ class Prune:
     of a kept candidate's, if one scored higher).
     The pruned net is written to best-pruned.yaml (best.yaml is left as it was)."""
 
-    evaluations: int = option(0, min=0, schedulable=False)
+    evaluations: int = option(0, min=0, max=MAX_POPULATION, schedulable=False)
     """Nets to evaluate when pruning, each on scenarios x trials trials (0: no pruning)."""
     tolerance: float = option(0.02, min=0, max=1, schedulable=False)
     """A removal is kept if the fitness drops by at most this share of the highest on the
@@ -235,7 +256,7 @@ class Coevolution:
     partners: str = option("best", choices=PARTNER_CHOICES)
     """Team-mates of each member: the 'best' of each other population (last generation's),
     'random' ones, or the 'mean' over k random teams."""
-    teams: int = option(3, min=1)
+    teams: int = option(3, min=1, max=MAX_POPULATION)
     """k for partners 'mean': rounds of random teams per generation (each member takes part in
     at least k teams)."""
 
@@ -258,17 +279,17 @@ class RunConfig:
     allowed; a frozen seed's own neurons and synapses never change."""
     scenarios: tuple[str, ...] = option(("flat",), live=False)
     """Scenario names every individual is evaluated on."""
-    steps: int = option(200, min=1)
-    """Net updates per trial (the executor's 'cycles')."""
-    warmup: int = option(20, min=0)
+    steps: int = option(200, min=1, max=MAX_STEPS)
+    """Counted net updates per trial, after the warm-up (the executor's 'cycles')."""
+    warmup: int = option(20, min=0, max=MAX_STEPS)
     """Net updates before fitness is accumulated."""
-    trials: int = option(1, min=1)
+    trials: int = option(1, min=1, max=MAX_TRIALS)
     """Trials per scenario and individual (each with its own noise)."""
-    noise: float = option(0.02, min=0)
+    noise: float = option(0.02, min=0, max=1)
     """Standard deviation of the gaussian sensor and motor noise."""
-    seed: int = option(0, min=0, live=False, schedulable=False)
+    seed: int = option(0, min=0, max=2**63 - 1, live=False, schedulable=False)
     """Run seed: all randomness derives from it."""
-    generations: int | None = option(None, min=1, schedulable=False)
+    generations: int | None = option(None, min=1, max=MAX_GENERATIONS, schedulable=False)
     """Number of generations to run; null = until stopped (Ctrl-C)."""
     mode: str = option("structure", choices=("structure", "parameters"))
     """'structure': all operators; 'parameters': weight and bias changes only."""

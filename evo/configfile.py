@@ -7,6 +7,7 @@ problem is an :class:`~nets.errors.InputError` naming the file, line and dotted 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import fields, is_dataclass, replace
 from pathlib import Path
@@ -171,17 +172,33 @@ def _number(value: Any, kind: type, meta: Any, *, schedulable: bool) -> Any:
     if schedulable and isinstance(value, (dict, list)):
         return _schedule(value, lambda v: _number(v, kind, meta, schedulable=False))
     noun = "an integer" if kind is int else "a number"
+    if isinstance(value, str):
+        value = _number_text(value)  # YAML 1.1 reads 1e6 (no dot) as text
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         extra = " or a schedule {generation: value}" if schedulable else ""
         raise InputError(f"expected {noun}{extra}, got {_show(value)}")
+    if not math.isfinite(value):
+        raise InputError(
+            f"expected a finite {noun[2:] if kind is int else 'number'}, got {value!r}"
+        )
     if kind is int and not float(value).is_integer():
         raise InputError(f"expected {noun}, got {value!r}")
     value = kind(value)
     low, high = meta.get("min"), meta.get("max")
     if (low is not None and value < low) or (high is not None and value > high):
         bounds = f"between {low:g} and {high:g}" if high is not None else f">= {low:g}"
-        raise InputError(f"expected {noun} {bounds}, got {value!r}")
+        shown = f"{value:.6g}" if abs(value) >= 1e9 else repr(value)
+        raise InputError(f"expected {noun} {bounds}, got {shown}")
     return value
+
+
+def _number_text(text: str) -> Any:
+    """``'1e6'`` -> 1000000.0 (or 1000000 when whole); other text as it is."""
+    try:
+        number = float(text)
+    except ValueError:
+        return text
+    return int(number) if number.is_integer() and abs(number) < 2**63 else number
 
 
 def _schedule(value: Any, check: Callable[[Any], Any]) -> Schedule:

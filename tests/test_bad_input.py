@@ -1,0 +1,55 @@
+"""A catalogue of inputs that cannot be meant: each is one clear line, exit status 2, and
+nothing written."""
+
+from __future__ import annotations
+
+import pytest
+
+from evo.cli import main
+
+BASE = "world: none\nscenarios: [flat]\nsteps: 20\ngenerations: 1\npopulation: {size: 4}\n"
+
+CONFIG_CASES = [
+    ("noise: .nan\n", "noise: expected a finite number"),
+    ("noise: 5\n", "noise: expected a number between 0 and 1"),
+    ("cost: {synapse: .nan}\n", "cost.synapse: expected a finite number"),
+    ("fitness: {forward_distance: .nan}\n", "forward_distance: expected a finite number"),
+    ("variation: {weight: {probability: .nan}}\n", "variation.weight.probability: expected a fin"),
+    ("steps: 1e300\n", "steps: expected an integer between 1 and 100000"),
+    ("warmup: 1e300\n", "warmup: expected an integer between 0 and 100000"),
+    ("trials: 1e300\n", "trials: expected an integer between 1 and 1000"),
+    ("population: {size: 1e300}\n", "population.size: expected an integer between 1 and 10000"),
+    ("population: {pressure: .inf}\n", "population.pressure: expected a finite number"),
+    ("variation: {insert_neuron: {max_hidden: 1e9}}\n", "max_hidden: expected an integer between"),
+]
+
+
+def config_with(line: str) -> str:
+    """BASE with ``line``'s top-level key replacing BASE's own (if it has one)."""
+    key = line.split(":")[0]
+    kept = [row for row in BASE.splitlines(keepends=True) if not row.startswith(f"{key}:")]
+    return "".join(kept) + line
+
+
+@pytest.mark.parametrize(("line", "message"), CONFIG_CASES)
+def test_a_config_value_that_cannot_be_meant_is_one_line_and_exit_2(
+    tmp_path, capsys, line, message
+):
+    config = tmp_path / "bad.yaml"
+    config.write_text(config_with(line))
+    out = tmp_path / "run"
+    assert main(["evolve", str(config), "--out", str(out), "--jobs", "1"]) == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and message in error, error
+    assert str(config) in error
+    assert not out.exists()
+
+
+def test_yaml_1_1_exponent_without_a_dot_is_read_as_a_number(tmp_path, capsys):
+    config = tmp_path / "ok.yaml"
+    config.write_text(config_with("steps: 2e1\n"))
+    assert main(["evolve", str(config), "--out", str(tmp_path / "run"), "--no-progress"]) == 0
+    from evo.store import RunStore
+
+    _, state = RunStore.open(tmp_path / "run")
+    assert state.config.steps == 20
