@@ -58,16 +58,17 @@ def engine_for(state: RunState) -> type[Evolution]:
     return Coevolution if isinstance(state, CoevolutionState) else Evolution
 
 
-def with_generations(control: Path, config: RunConfig) -> str:
-    """control.yaml's text with its ``generations`` line set to the config's limit."""
+def with_generations(control: Path, config: RunConfig) -> bytes:
+    """control.yaml's content with its ``generations`` line set to the config's limit
+    (whatever else the file holds, even bytes that are no text, stays as it is)."""
     try:
-        text = control.read_text(encoding="utf-8")
+        content = control.read_bytes()
     except OSError:
-        return control_text(config)
-    line = f"generations: {config.generations}"
-    if re.search(r"^generations:.*$", text, re.M):
-        return re.sub(r"^generations:.*$", line, text, count=1, flags=re.M)
-    return text.rstrip("\n") + "\n" + line + "\n"
+        return control_text(config).encode("utf-8")
+    line = f"generations: {config.generations}".encode()
+    if re.search(rb"^generations:.*$", content, re.M):
+        return re.sub(rb"^generations:.*$", line, content, count=1, flags=re.M)
+    return content.rstrip(b"\n") + b"\n" + line + b"\n"
 
 
 def resume(

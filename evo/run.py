@@ -415,12 +415,16 @@ class Evolution:
         """Apply control.yaml if its text changed since it was last read."""
         state = self.state
         try:
-            text = self.store.control.read_text(encoding="utf-8")
+            raw = self.store.control.read_bytes()
         except OSError:
             return
+        text = raw.decode("utf-8", errors="replace")
         if text == state.control_text:
             return
         state.control_text = text
+        if "\ufffd" in text and text.encode("utf-8") != raw:
+            self.event(f"generation {generation}: control.yaml ignored: not UTF-8 text")
+            return
         try:
             new = apply_control(self.store.control, state.base_config)
             check_semantics(new, file=self.store.control)

@@ -53,3 +53,29 @@ def test_yaml_1_1_exponent_without_a_dot_is_read_as_a_number(tmp_path, capsys):
 
     _, state = RunStore.open(tmp_path / "run")
     assert state.config.steps == 20
+
+
+CONTROL_CASES = [
+    (b"population: {pressure: .inf}\n", "population.pressure: expected a finite number"),
+    (b"population: {size: 1e300}\n", "population.size: expected an integer between"),
+    (b"noise: .nan\n", "noise: expected a finite number"),
+    (b"\xff\xfe\x00garbage\n", "not UTF-8 text"),
+    (b"steps: [\n", "control.yaml"),
+]
+
+
+@pytest.mark.parametrize(("content", "message"), CONTROL_CASES)
+def test_a_bad_control_yaml_edit_is_logged_never_applied_never_fatal(tmp_path, content, message):
+    from evo.api import evolve, resume
+
+    config = tmp_path / "run.yaml"
+    config.write_text(BASE.replace("generations: 1", "generations: 2"))
+    out = tmp_path / "run"
+    evolve(config, out)
+    (out / "control.yaml").write_bytes(content)
+    state = resume(out, generations=4)  # every later generation reads the bad file
+    assert state.generation == 3 and state.config.noise == 0.02
+    assert state.config.population.size == 4
+    events = (out / "events.log").read_text()
+    ignored = [line for line in events.splitlines() if "control.yaml ignored" in line]
+    assert len(ignored) == 1 and message in ignored[0], events
