@@ -210,6 +210,16 @@ def test_every_command_has_a_section():
     assert not missing, f"commands without a README section: {sorted(missing)}"
 
 
+def test_every_flag_in_a_section_heading_exists():
+    """A heading's usage pattern names only options its command has."""
+    for line in heading_lines(README):
+        for span in re.findall(r"`ens3 ([^`]+)`", line):
+            path, parser = command_path(span.split())
+            known = {flag for action in parser._actions for flag in action.option_strings}  # noqa: SLF001
+            for flag in re.findall(r"(?<![\w-])--[a-z][a-z-]*", span):
+                assert flag in known, f"ens3 {' '.join(path)}: no option {flag}"
+
+
 # ---- every command line shown parses --------------------------------------------------
 README_COMMANDS = documented_commands(README)
 
