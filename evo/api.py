@@ -9,7 +9,6 @@ A notebook does what ``ens3 evolve`` does with::
 from __future__ import annotations
 
 import re
-import shutil
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -38,19 +37,33 @@ def evolve(
 ) -> RunState:
     """Validate the config, create the run directory ``out`` and run it.
 
-    ``overwrite`` first deletes ``out`` if it holds an earlier run (a directory with
-    ``setup.pkl``); a directory with anything else in it is never deleted.
+    ``overwrite`` replaces an earlier run in ``out`` (a directory with ``setup.pkl``):
+    only once the new run's backend is up, only the files ens3 writes (a directory with
+    anything else in it is refused, nothing deleted), never while it runs.
     """
     prepared = prepare(config_path, overrides)
+    earlier = None
     if overwrite and (Path(out) / "setup.pkl").is_file():
-        shutil.rmtree(out)
-    RunStore.check_new(out)
-    with Evaluator(jobs, backend, scheduler) as evaluator:
-        if prepared.populations:
-            store, state = start_coevolution(prepared, str(out))
-        else:
-            store, state = start_run(prepared, out)
-        return engine_for(state)(store, state, evaluator, progress=progress).run()
+        earlier = RunStore(out)
+        earlier.lock()  # refused while the earlier run is running
+        earlier.check_discard()
+    else:
+        RunStore.check_new(out)
+    try:
+        with Evaluator(jobs, backend, scheduler) as evaluator:
+            if earlier is not None:  # deleted only once the new run's backend is up
+                earlier.discard()
+            if prepared.populations:
+                store, state = start_coevolution(prepared, str(out))
+            else:
+                store, state = start_run(prepared, out)
+            try:
+                return engine_for(state)(store, state, evaluator, progress=progress).run()
+            finally:
+                store.release()
+    finally:
+        if earlier is not None:
+            earlier.release()
 
 
 def engine_for(state: RunState) -> type[Evolution]:
@@ -81,7 +94,23 @@ def resume(
     progress: bool = False,
 ) -> RunState:
     """Continue a run from its last checkpoint (optionally with a new generation limit)."""
-    store, state = RunStore.open(run_dir)
+    store, state = RunStore.open(run_dir, lock=True)
+    try:
+        return _resume(store, state, generations, jobs, backend, scheduler, progress)
+    finally:
+        store.release()
+
+
+def _resume(
+    store: RunStore,
+    state: RunState,
+    generations: int | None,
+    jobs: int,
+    backend: str,
+    scheduler: str | None,
+    progress: bool,
+) -> RunState:
+    store.clean_temporary_files()
     if generations is not None:
         if generations < 1:
             raise InputError(f"expected an integer >= 1, got {generations}", key="--generations")

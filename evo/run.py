@@ -163,11 +163,19 @@ class Evolution:
         if result is None:
             return None
         best, pruned = result
+        run = self.store.path.name
         net = replace(
             pruned.net,
-            name=f"{best.net.name or 'best'}-pruned",
+            name=f"{run}-gen{self.state.generation}-pruned",
+            description=(
+                f"best of generation {self.state.generation} of run {run} "
+                f"({self.state.config.world}, seed {self.state.config.seed}), pruned"
+            ),
             meta={
                 **best.net.meta,
+                "run": run,
+                "config": str(self.store / "config.yaml"),
+                "world": self.state.config.world,
                 "generation": self.state.generation,
                 "individual": best.id,
                 "fitness": pruned.fitness,

@@ -26,8 +26,13 @@ that was never interrupted.
 from __future__ import annotations
 
 import csv
+import fcntl
 import io
+import os
 import pickle
+import shutil
+import socket
+import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -63,6 +68,67 @@ LOG_COLUMNS = (
 ``island_best``: each island's best fitness, space-separated (empty without islands)."""
 LINEAGE_COLUMNS = ("id", "parent", "born", "island", "hidden", "synapses", "fitness")
 CHECKPOINT_VERSION = 1
+LOCK_NAME = "run.lock"
+"""The run's lock file: pid and host of the process that runs it (see :class:`RunLock`)."""
+WRITTEN_FILES = (
+    "config.yaml",
+    "control.yaml",
+    "setup.pkl",
+    "checkpoint.pkl",
+    "log.csv",
+    "lineage.csv",
+    "events.log",
+    "best.yaml",
+    "best-*.yaml",
+    "fitness.png",
+    "replay.json",
+    "replay-trace.csv",
+    LOCK_NAME,
+    ".*.tmp",
+)
+"""Names (glob patterns) of the files ens3 writes at the top of a run directory; below
+``best/`` everything is its own."""
+
+
+def _written_by_ens3(relative: Path) -> bool:
+    if relative.parts[0] == "best":
+        return True
+    return len(relative.parts) == 1 and any(relative.match(p) for p in WRITTEN_FILES)
+
+
+def _umask() -> int:
+    from nets.files import file_mode
+
+    return 0o666 & ~file_mode()
+
+
+class RunLock:
+    """An exclusive ``flock`` on the run's lock file, held while a process runs the run.
+    The file says who holds it; the kernel releases the lock when the holder dies (kill -9
+    included), so a stale lock is never in the way. Local file systems only: over NFS
+    ``flock`` may not exclude other hosts."""
+
+    def __init__(self, handle: Any) -> None:
+        self.handle = handle
+
+    @classmethod
+    def acquire(cls, path: Path) -> RunLock:
+        handle = open(path, "a+", encoding="utf-8")  # noqa: SIM115 - held for the run
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            handle.seek(0)
+            holder = handle.read().strip() or "another process"
+            handle.close()
+            raise InputError(
+                f"{path.parent} is in use by {holder}; wait for it to end or stop it",
+                key="--out",
+            ) from None
+        handle.seek(0)
+        handle.truncate()
+        handle.write(f"pid {os.getpid()} on host {socket.gethostname()}\n")
+        handle.flush()
+        return cls(handle)
 
 
 @dataclass
@@ -92,6 +158,7 @@ class RunStore:
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
+        self._lock: RunLock | None = None
 
     # ---- paths ---------------------------------------------------------------------
     def __truediv__(self, name: str) -> Path:
@@ -126,18 +193,88 @@ class RunStore:
             )
 
     def create(self, state: RunState, config_text: str, control_text: str) -> None:
-        self.path.mkdir(parents=True, exist_ok=True)
-        (self.path / "best").mkdir(exist_ok=True)
-        write_atomic(self / "config.yaml", config_text)
-        write_atomic(self.control, control_text)
-        write_atomic(self.setup, pickle.dumps(state))
+        """Write the set-up into a staging folder beside ``path`` and rename it into place:
+        a kill leaves either no run or a whole one, and of two processes creating the
+        same run one gets a clear error. The new run is locked (:meth:`lock`)."""
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        staging = Path(
+            tempfile.mkdtemp(prefix=f".{self.path.name}.", suffix=".setup", dir=self.path.parent)
+        )
+        try:
+            self._lock = RunLock.acquire(staging / LOCK_NAME)
+            (staging / "best").mkdir()
+            write_atomic(staging / "config.yaml", config_text)
+            write_atomic(staging / self.control.name, control_text)
+            write_atomic(staging / self.setup.name, pickle.dumps(state))
+            os.chmod(staging, 0o777 & ~_umask())
+            try:
+                os.rename(staging, self.path)  # replaces an empty folder, never a full one
+            except OSError:
+                raise InputError(
+                    f"{self.path} was created by another process meanwhile; choose another --out",
+                    key="--out",
+                ) from None
+        except BaseException:
+            shutil.rmtree(staging, ignore_errors=True)
+            raise
+
+    def lock(self) -> None:
+        """Take the run's lock for this process (InputError naming the holder if another
+        live process has it; a dead holder's lock is free: the kernel drops it)."""
+        self._lock = RunLock.acquire(self.path / LOCK_NAME)
+
+    def release(self) -> None:
+        """Give the run's lock back (the process no longer runs the run)."""
+        if self._lock is not None:
+            self._lock.handle.close()
+            self._lock = None
+
+    def clean_temporary_files(self) -> list[Path]:
+        """Remove the temporary files of writes a kill interrupted (``.NAME.*.tmp``)."""
+        found = [p for p in self.path.rglob(".*.tmp") if p.is_file()]
+        for path in found:
+            path.unlink(missing_ok=True)
+        return found
+
+    def check_discard(self) -> None:
+        """InputError unless :meth:`discard` may delete the run: the directory holds only
+        what ens3 writes, and it is not the current folder or one that holds it."""
+        where = self.path.resolve()
+        if where == Path.cwd() or where in Path.cwd().parents:
+            raise InputError(
+                f"{self.path} holds the current folder; --overwrite will not delete it",
+                key="--overwrite",
+            )
+        foreign = [
+            p for p in self.path.rglob("*") if not _written_by_ens3(p.relative_to(self.path))
+        ]
+        if foreign:
+            raise InputError(
+                f"{self.path} holds {foreign[0].relative_to(self.path)}, which ens3 did not "
+                "write; nothing deleted (move it, or choose another --out)",
+                key="--overwrite",
+            )
+
+    def discard(self) -> None:
+        """Delete the run (after :meth:`check_discard`; the caller holds its lock)."""
+        self.check_discard()
+        trash = Path(
+            tempfile.mkdtemp(prefix=f".{self.path.name}.", suffix=".old", dir=self.path.parent)
+        )
+        os.rename(self.path, trash / "run")
+        shutil.rmtree(trash)
 
     @classmethod
-    def open(cls, path: str | Path, key: str | None = "--resume") -> tuple[RunStore, RunState]:
-        """An existing run and its latest state; InputError if ``path`` is not a run."""
+    def open(
+        cls, path: str | Path, key: str | None = "--resume", *, lock: bool = False
+    ) -> tuple[RunStore, RunState]:
+        """An existing run and its latest state; InputError if ``path`` is not a run. With
+        ``lock`` the run's lock is taken first (to run it: see :meth:`lock`)."""
         store = cls(path)
         if not store.path.is_dir():
             raise InputError("not a run directory (does not exist)", file=path, key=key)
+        if lock:
+            store.lock()
         source = store.checkpoint if store.checkpoint.exists() else store.setup
         if not source.exists():
             raise InputError(

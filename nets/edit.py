@@ -111,5 +111,3 @@ def set_protected(net: Net, protected: bool = True) -> Net:
         neurons=tuple(replace(n, protected=protected) for n in net.neurons),
         synapses=tuple(replace(s, protected=protected) for s in net.synapses),
     )
-
-

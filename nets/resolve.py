@@ -49,18 +49,23 @@ def recorded_world(net: Net) -> str | None:
 
 
 def resolve_for_world(
-    ref: str, params: list[str] | dict[str, Any] | None, world: str | None
+    ref: str,
+    params: list[str] | dict[str, Any] | None,
+    world: str | None,
+    *,
+    seed_world: str | None = None,
+    fallback: str | None = None,
 ) -> tuple[Net, str]:
     """The net ``ref`` names and the world to run it in: ``world`` if given (a seed with a
-    ``world`` parameter is built for it unless ``params`` set one), else the world the net
-    records (an InputError if it records none)."""
+    ``world`` parameter is built for ``seed_world``, default ``world``, unless ``params``
+    set one), else the world the net records, else ``fallback`` (an InputError if none)."""
     values = dict(params) if isinstance(params, dict) else parse_assignments(params, "--param")
     if world is not None and ref.startswith(SEED_PREFIX):
         spec = SEEDS.get(ref[len(SEED_PREFIX) :])
         if spec is not None and "world" in spec.defaults and "world" not in values:
-            values["world"] = world
+            values["world"] = seed_world or world
     net = resolve_net(ref, values)
-    chosen = world or recorded_world(net)
+    chosen = world or recorded_world(net) or fallback
     if chosen is None:
         raise InputError(f"{ref} records no world; name one with --world", key="--world")
     return net, chosen

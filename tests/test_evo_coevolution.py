@@ -212,7 +212,7 @@ def test_status_lists_the_four_populations(tmp_path):
         (("fore: [seed:stick-insect]", "fore: [seed:coupling-none]"), "coevolution.fore[0]", ""),
         (("coupling: [seed:coupling-ipsilateral]", "coupling: [seed:empty]"), "coupling[0]", ""),
         (("partners: best", "partners: bets"), "coevolution.partners", "best"),
-        (("  teams: 2", "  teams: 0"), "coevolution.teams", ">= 1"),
+        (("  teams: 2", "  teams: 0"), "coevolution.teams", "between 1 and 10000"),
         (("keep_best: 1}", "keep_best: 1, reevaluate: never}"), "reevaluate", "afresh"),
     ],
 )

@@ -12,7 +12,13 @@ import numpy as np
 
 from analysis.bench import parse_settings
 from analysis.parameters import Axis, Variation, bias, held, seed_parameter, weight
-from evo.cli.args import add_net_argument, input_settings
+from evo.cli.args import (
+    add_length_arguments,
+    add_net_argument,
+    check_lengths,
+    input_settings,
+    net_and_world,
+)
 from nets.errors import InputError
 from nets.resolve import resolve_net
 
@@ -159,8 +165,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "the open loop at zero and the hysteresis loops are measured)",
     )
     mechanism.add_argument("--scenario", default="flat", help="scenario (default flat)")
-    mechanism.add_argument("--steps", type=int, default=500, help="net steps per trial (500)")
-    mechanism.add_argument("--warmup", type=int, default=20, help="uncounted net steps (20)")
+    add_length_arguments(mechanism, steps=500)
     mechanism.add_argument(
         "--repeats", type=int, default=3, help="trials per sensor lesion, seeds SEED+r (3)"
     )
@@ -195,16 +200,27 @@ def _addinput_settings(parser: argparse.ArgumentParser) -> None:
 
 
 def _add_trial_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--world", default="rail:hind", help="world (default rail:hind)")
+    parser.add_argument("--world", help="world (default: the one the net records, else rail:hind)")
     parser.add_argument("--scenario", default="flat", help="scenario (default flat)")
-    parser.add_argument("--steps", type=int, default=500, help="net steps (default 500)")
+    add_length_arguments(parser, steps=500)
     parser.add_argument("--seed", type=int, default=0, help="trial seed (default 0)")
 
 
-def _trial(args: argparse.Namespace):
+def _net_and_trial(args: argparse.Namespace):
+    """The NET and the trial it is tried in (clamp windows count from the trial's first
+    step, warm-up included)."""
     from analysis.experiments import Trial
 
-    return Trial(world=args.world, scenario=args.scenario, steps=args.steps, seed=args.seed)
+    check_lengths(args)
+    net, world = net_and_world(args, fallback="rail:hind")
+    trial = Trial(
+        world=world,
+        scenario=args.scenario,
+        steps=args.steps + args.warmup,
+        warmup=args.warmup,
+        seed=args.seed,
+    )
+    return net, trial
 
 
 # ---- commands -------------------------------------------------------------------------
@@ -317,13 +333,13 @@ def cmd_lesion(args: argparse.Namespace) -> int:
         write_lesion_table,
     )
 
-    net = resolve_net(args.net, args.param)
+    net, trial = _net_and_trial(args)
     lesions = [parse_lesion(text) for text in args.remove]
     lesions += every_synapse(net) if args.all_synapses else []
     lesions += every_neuron(net) if args.all_neurons else []
     if not lesions:
         raise InputError("name lesions with --remove, --all-synapses or --all-neurons")
-    rows = lesion_study(net, _trial(args), lesions, term=args.term)
+    rows = lesion_study(net, trial, lesions, term=args.term)
     width = max(len(row.lesion.label) for row in rows)
     print(f"{'lesion':<{width}}  {'intact':>10}  {'lesioned':>10}  {'effect':>10}  ({args.term})")
     for row in rows:
@@ -341,12 +357,12 @@ def cmd_lesion(args: argparse.Namespace) -> int:
 def cmd_stimulate(args: argparse.Namespace) -> int:
     from analysis.experiments import compare, parse_clamp, parse_lesion
 
-    net = resolve_net(args.net, args.param)
+    net, trial = _net_and_trial(args)
     clamps = [parse_clamp(text) for text in args.clamp]
     lesions = [parse_lesion(text) for text in args.remove]
     if not clamps and not lesions:
         raise InputError("name at least one --clamp or --remove")
-    result = compare(net, _trial(args), lesions=lesions, clamps=clamps, record=bool(args.plot))
+    result = compare(net, trial, lesions=lesions, clamps=clamps, record=bool(args.plot))
     if args.plot:
         from analysis.drawing import plot_traces
 
@@ -408,7 +424,7 @@ def cmd_mechanism(args: argparse.Namespace) -> int:
             net,
             args.world or world_of(net, path),
             scenario=args.scenario,
-            steps=args.steps,
+            steps=args.steps + args.warmup,
             warmup=args.warmup,
             repeats=args.repeats,
             seed=args.seed,

@@ -21,11 +21,29 @@ def add_world_argument(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--world", default=None, help=WORLD_HELP)
 
 
-def net_and_world(args: argparse.Namespace, ref: str | None = None):
-    """The command's NET (with ``--param``) and its world (``--world``, else recorded)."""
+def net_and_world(
+    args: argparse.Namespace,
+    ref: str | None = None,
+    *,
+    fallback: str | None = None,
+    several: bool = False,
+):
+    """The command's NET (with ``--param``; with ``several`` NETs only the seeds take it)
+    and its world (``--world``, else the one the net records, else ``fallback``)."""
+    from evo.tasks import KINEMATIC_WORLDS, interface_world
     from nets.resolve import resolve_for_world
 
-    return resolve_for_world(ref if ref is not None else args.net, args.param, args.world)
+    seed_world = None
+    if args.world in KINEMATIC_WORLDS:  # physics-free stand-ins take the real interface
+        seed_world = interface_world(args.world)
+    ref = ref if ref is not None else args.net
+    return resolve_for_world(
+        ref,
+        args.param if ref.startswith("seed:") or not several else [],
+        args.world,
+        seed_world=seed_world,
+        fallback=fallback,
+    )
 
 
 STEPS_HELP = "counted net steps per trial, after the warm-up"
@@ -49,6 +67,24 @@ def check_lengths(args: argparse.Namespace) -> None:
         raise InputError(f"expected an integer >= 1, got {args.steps}", key="--steps")
     if args.warmup < 0:
         raise InputError(f"expected an integer >= 0, got {args.warmup}", key="--warmup")
+
+
+def nets_and_world(args: argparse.Namespace, refs: list[str]) -> tuple[dict, str]:
+    """Several NETs (``--param`` applies to each seed) and the one world they run in:
+    ``--world``, else the world they all record (an InputError if they record none, or
+    different ones)."""
+    nets, worlds = {}, set()
+    for ref in refs:
+        name = ref if ref not in nets else f"{ref}#{len(nets)}"
+        nets[name], world = net_and_world(args, ref, several=True)
+        worlds.add(world)
+    if len(worlds) > 1:
+        raise InputError(
+            f"the nets record different worlds ({', '.join(sorted(worlds))}); name one with "
+            "--world",
+            key="--world",
+        )
+    return nets, worlds.pop()
 
 
 def add_net_argument(parser: argparse.ArgumentParser, name: str = "net", nargs=None) -> None:
@@ -86,9 +122,7 @@ def add_trial_options(
 ) -> None:
     """The options of commands that run nets in trials (``ens3 evaluate``, ``ens3 prune``):
     world, scenarios, fitness, trials per scenario, lengths, noise, seed, workers."""
-    parser.add_argument(
-        "--world", required=True, help="rail:fore|middle|hind, hexapod, none or none:hexapod"
-    )
+    add_world_argument(parser)
     parser.add_argument(
         "--world-option",
         action="append",

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from evo.cli.args import add_trial_options, parse_weights
+from evo.cli.args import add_net_argument, add_trial_options, nets_and_world, parse_weights
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -13,14 +13,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "evaluate",
         help="evaluate nets across scenarios, repeats with fresh noise (no evolution)",
     )
-    parser.add_argument("nets", nargs="+", metavar="NET", help="net files or seed:NAME")
-    parser.add_argument(
-        "--param",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="parameter of every seed:NAME net (repeatable)",
-    )
+    add_net_argument(parser, "nets", nargs="+")
     add_trial_options(parser, scenarios=["all"], trials=("--repeats", 20), steps=600)
     parser.add_argument("--scheduler", metavar="ADDRESS", help="dask scheduler address")
     parser.add_argument("--out", metavar="CSV", help="write the table as CSV")
@@ -33,17 +26,12 @@ def evaluate_command(args: argparse.Namespace) -> int:
 
     from evo.netevaluator import evaluate_nets, format_table, resolve_scenarios
     from evo.tasks import check_fitness_terms
-    from nets import resolve_net
     from nets.errors import InputError
-    from nets.resolve import SEED_PREFIX
     from sim.world_options import parse_world_options
 
     if args.jobs < 1:
         raise InputError(f"--jobs must be >= 1, got {args.jobs}")
-    nets = {}
-    for ref in args.nets:
-        name = ref if ref not in nets else f"{ref}#{len(nets)}"
-        nets[name] = resolve_net(ref, args.param if ref.startswith(SEED_PREFIX) else None)
+    nets, args.world = nets_and_world(args, args.nets)
     world_options = parse_world_options(args.world_option)
     weights = parse_weights(args.fitness)
     check_fitness_terms(args.world, weights or ())

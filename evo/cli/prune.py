@@ -7,7 +7,7 @@ import math
 from dataclasses import replace
 from pathlib import Path
 
-from evo.cli.args import add_trial_options, parse_weights
+from evo.cli.args import add_net_argument, add_trial_options, net_and_world, parse_weights
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -18,7 +18,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "a removal is kept when the fitness on the same trials stays within the tolerance "
         "of the highest so far (the unpruned net's at first). Writes the pruned net.",
     )
-    parser.add_argument("net", metavar="NET", help="net file or seed:NAME")
+    add_net_argument(parser)
     add_trial_options(parser, scenarios=["flat"], trials=("--trials", 1), steps=200)
     parser.add_argument(
         "--evaluations", type=int, default=100, help="nets to evaluate at most (100)"
@@ -42,7 +42,7 @@ def prune_command(args: argparse.Namespace) -> int:
     from evo.netevaluator import check_nets_for_world, resolve_scenarios
     from evo.prune import prune_net, trial_scorer
     from evo.tasks import check_fitness_terms, check_world, option_items, task_terms
-    from nets import resolve_net, save_net
+    from nets import save_net
     from nets.errors import InputError
     from sim.world_options import parse_world_options
 
@@ -61,8 +61,8 @@ def prune_command(args: argparse.Namespace) -> int:
         )
     if args.noise < 0:
         raise InputError(f"expected a number >= 0, got {args.noise}", key="--noise")
+    net, args.world = net_and_world(args)
     check_world(args.world)
-    net = resolve_net(args.net)
     scenarios = resolve_scenarios(args.world, args.scenarios)
     check_nets_for_world({args.net: net}, args.world)
     weights = parse_weights(args.fitness) or dict(task_terms(args.world)[1])
