@@ -24,10 +24,25 @@ import numpy as np
 
 from evo.tasks import task_for
 from nets import Net
+from nets.errors import InputError
 
 TRIAL_STREAM = 0
 """First word of a trial's seed key; other streams (selection, variation) use others."""
 BACKENDS = ("loky", "dask", "ray")
+BACKEND_PACKAGES = {"dask": ("distributed", "ens3[cluster]"), "ray": ("ray", "ray")}
+"""Per optional backend: the module it needs and what to install for it."""
+
+
+def check_backend_installed(backend: str) -> None:
+    """InputError naming what to install when ``backend``'s package is missing."""
+    import importlib.util
+
+    module, install = BACKEND_PACKAGES[backend]
+    if importlib.util.find_spec(module) is None:
+        raise InputError(
+            f"the {backend} backend needs the {module} package: pip install '{install}'",
+            key="--backend",
+        )
 
 
 def trial_seed(run_seed: int, generation: int, individual: int, scenario: int, trial: int) -> int:
@@ -130,6 +145,8 @@ class Evaluator:
             return self
         import joblib
 
+        if self.backend in ("dask", "ray"):
+            check_backend_installed(self.backend)
         if self.backend == "dask":
             from distributed import Client
 

@@ -186,6 +186,17 @@ def _read_neurons(data: dict, problem) -> tuple[list[Neuron], list[int | None]]:
         if "role" not in item:
             problem("missing 'role' (input, output or hidden)", line, key)
             continue
+        if isinstance(item["id"], bool) or not isinstance(item["id"], int):
+            problem(f"id: expected an integer, got {item['id']!r}", line, key)
+            continue
+        bad = [
+            k
+            for k in ("role", "label", "transfer")
+            if k in item and item[k] is not None and not isinstance(item[k], str)
+        ]
+        if bad:
+            problem(f"{bad[0]}: expected text, got {item[bad[0]]!r}", line, key)
+            continue
         fields = {"bias": _number, "protected": _flag}
         values: dict[str, Any] = {}
         ok = True
@@ -290,9 +301,14 @@ def _number(value: Any) -> float:
     return float(value)
 
 
+MAX_DELAY = 1000
+"""Extra steps a synapse may delay its signal: 100 s at the thesis robot's 10 Hz, far
+beyond any trial's memory; every delayed synapse keeps a ring buffer this long."""
+
+
 def _delay(value: Any) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-        raise ValueError(f"expected an integer >= 0, got {value!r}")
+    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= MAX_DELAY:
+        raise ValueError(f"expected an integer between 0 and {MAX_DELAY}, got {value!r}")
     return value
 
 

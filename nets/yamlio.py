@@ -45,7 +45,18 @@ class LineList(list):
 
 
 class _LineLoader(yaml.SafeLoader):
-    """SafeLoader that builds LineDict/LineList with 1-based line numbers."""
+    """SafeLoader that builds LineDict/LineList with 1-based line numbers, and refuses
+    aliases: a few lines of aliases to aliases expand to gigabytes (a "billion laughs"),
+    and no net, config or scenario needs them."""
+
+    def compose_node(self, parent, index):  # noqa: ANN001 - PyYAML's signature
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise InputError(
+                f"YAML alias *{event.anchor} not allowed here; write the value out",
+                line=event.start_mark.line + 1,
+            )
+        return super().compose_node(parent, index)
 
 
 def _construct_mapping(loader: _LineLoader, node: yaml.MappingNode) -> LineDict:

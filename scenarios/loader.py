@@ -26,13 +26,16 @@ from nets.files import library_names, library_path
 from nets.yamlio import line_of, load_yaml, suggest
 from scenarios.model import (
     FEATURE_PARAMS,
+    MAX_ROUGH_CELLS,
     OPTIONAL_PARAMS,
+    PARAM_RANGES,
     Choice,
     Feature,
     Normal,
     Param,
     Scenario,
     Uniform,
+    param_range,
 )
 
 LIBRARY = Path(__file__).with_name("library")
@@ -96,6 +99,7 @@ def parse_scenario(data: Any, file: Path | str = "<scenario>") -> Scenario:
         for i, item in enumerate(features_data)
     )
     friction = _param(data.get("friction", 1.0), file, line_of(data, "friction"), "friction")
+    _check_range(friction, PARAM_RANGES["friction"], file, line_of(data, "friction"), "friction")
     return Scenario(
         name=str(data.get("name", Path(str(file)).stem)),
         description=str(data.get("description", "")),
@@ -134,7 +138,44 @@ def _feature(item: Any, file: Path | str, line: int | None, index: int) -> Featu
                 key=f"{where}.{key}",
             )
         params[key] = _param(value, file, line_of(item, key), f"{where}.{key}")
+        _check_range(
+            params[key], param_range(str(kind), key), file, line_of(item, key), f"{where}.{key}"
+        )
+    if kind == "rough":
+        size = {k: params.get(k, FEATURE_PARAMS["rough"][k]) for k in ("length", "width", "cell")}
+        if all(isinstance(v, (int, float)) for v in size.values()):
+            cells = (size["length"] / size["cell"]) * (size["width"] / size["cell"])
+            if cells > MAX_ROUGH_CELLS:
+                raise InputError(
+                    f"length / cell x width / cell = {cells:.0f} cells, more than "
+                    f"{MAX_ROUGH_CELLS}; use a larger cell",
+                    file=file,
+                    line=line,
+                    key=f"{where}.cell",
+                )
     return Feature(kind=str(kind), params=params)
+
+
+def _check_range(value: Param, bounds: tuple[float, float], file, line, key: str) -> None:
+    """A number, or every value a uniform or choice distribution can give (a normal's
+    mean), within ``bounds``."""
+    low, high = bounds
+    if isinstance(value, (int, float)):
+        values = [value]
+    elif isinstance(value, Uniform):
+        values = [value.low, value.high]
+    elif isinstance(value, Choice):
+        values = list(value.choices)
+    else:
+        values = [value.mean]
+    for v in values:
+        if not low <= v <= high:
+            raise InputError(
+                f"expected a value between {low:g} and {high:g}, got {v:g}",
+                file=file,
+                line=line,
+                key=key,
+            )
 
 
 def _number(value: Any, file: Path | str, line: int | None, key: str) -> float:

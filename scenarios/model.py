@@ -44,6 +44,34 @@ FEATURE_PARAMS: dict[str, dict[str, float]] = {
 }
 """Every feature type with each parameter's default (thesis units, ul)."""
 
+PARAM_RANGES: dict[str, tuple[float, float]] = {
+    "x": (-10.0, 100.0),
+    "count": (0, 1000),
+    "spacing": (0.001, 100.0),
+    "height": (0.0, 1.0),
+    "length": (0.001, 1000.0),
+    "width": (0.001, 100.0),
+    "depth": (0.001, 10.0),
+    "cell": (0.002, 1.0),
+    "seed": (0, 2**31 - 1),
+    "friction": (0.0, 10.0),
+}
+"""Allowed values of every parameter (ul, or counts): a scenario is built of bodies, so
+sizes are positive and a few thousand bodies at most; heights beyond 1 ul dwarf the
+robot (a leg is 0.16 ul). A step's height may also be negative (a step down), and a
+rough patch holds at most MAX_ROUGH_CELLS cells. Values drawn from a normal distribution
+are clipped into the range."""
+SIGNED_PARAMS = {("step", "height")}
+"""(feature, parameter) pairs whose range is symmetric about zero."""
+MAX_ROUGH_CELLS = 100_000
+"""Cells of one rough patch (length / cell x width / cell): each is a body."""
+
+
+def param_range(kind: str, name: str) -> tuple[float, float]:
+    low, high = PARAM_RANGES[name]
+    return (-high, high) if (kind, name) in SIGNED_PARAMS else (low, high)
+
+
 INTEGER_PARAMS = {"count"}
 OPTIONAL_PARAMS = {"rough": ("seed",)}
 """Parameters without a default: rough ground draws its seed from the trial unless fixed."""
@@ -158,7 +186,8 @@ class Scenario:
         for feature in self.features:
             params: dict[str, float] = {}
             for key, default in FEATURE_PARAMS[feature.kind].items():
-                value = sample_param(feature.params.get(key, default), rng)
+                low, high = param_range(feature.kind, key)
+                value = min(high, max(low, sample_param(feature.params.get(key, default), rng)))
                 params[key] = float(round(value)) if key in INTEGER_PARAMS else value
             if feature.kind == "rough":
                 fixed = feature.params.get("seed")

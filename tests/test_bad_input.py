@@ -79,3 +79,84 @@ def test_a_bad_control_yaml_edit_is_logged_never_applied_never_fatal(tmp_path, c
     events = (out / "events.log").read_text()
     ignored = [line for line in events.splitlines() if "control.yaml ignored" in line]
     assert len(ignored) == 1 and message in ignored[0], events
+
+
+NET = "ens3-net: 1\nneurons:\n- {id: 1, role: input}\n- {id: 2, role: output}\n"
+NET_CASES = [
+    (NET.replace("role: input}", "role: input, label: [a, b]}"), "label: expected text"),
+    (NET.replace("{id: 2,", "{id: [2],"), "id: expected an integer"),
+    (NET.replace("role: input}", "role: input, transfer: {x: 1}}"), "transfer: expected text"),
+    (
+        NET + "synapses:\n- {from: 1, to: 2, weight: 1, delay: 1000000000}\n",
+        "delay: expected an integer between 0 and 1000",
+    ),
+    (NET + "meta:\n  a: &a [x, x]\n  b: [*a, *a]\n", "YAML alias *a not allowed"),
+]
+
+
+@pytest.mark.parametrize(("text", "message"), NET_CASES)
+def test_a_net_file_that_cannot_be_meant_is_reported_with_its_line(tmp_path, capsys, text, message):
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    assert main(["net", "check", str(path)]) == 2
+    error = capsys.readouterr().err
+    assert message in error and f"{path}:" in error, error
+
+
+SCENARIO = "name: bad\nfeatures:\n  - type: {kind}\n    {line}\n"
+SCENARIO_CASES = [
+    ("rough", "cell: 0", "cell: expected a value between 0.002 and 1"),
+    ("rough", "cell: 0.002", "cells, more than 100000"),
+    ("obstacles", "count: 100000000", "count: expected a value between 0 and 1000"),
+    ("block", "width: -1", "width: expected a value between 0.001 and 100"),
+    ("obstacles", "height: {uniform: [-1, 0.01]}", "height: expected a value between 0 and 1"),
+]
+
+
+@pytest.mark.parametrize(("kind", "line", "message"), SCENARIO_CASES)
+def test_a_scenario_that_cannot_be_built_is_one_line_and_exit_2(
+    tmp_path, capsys, kind, line, message
+):
+    path = tmp_path / "bad.yaml"
+    path.write_text(SCENARIO.format(kind=kind, line=line))
+    assert main(["scenarios", "show", str(path)]) == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and message in error, error
+
+
+CLI_CASES = [
+    (["replay", "seed:stick-insect", "--world", "rail:hind", "--noise", "-1"], "--noise"),
+    (["replay", "seed:stick-insect", "--world", "rail:hind", "--noise", "nan"], "--noise"),
+    (["replay", "seed:stick-insect", "--world", "rail:hind", "--seed", "-1"], "--seed"),
+    (["evaluate", "seed:stick-insect", "--world", "rail:hind", "--steps", "0"], "--steps"),
+    (["evaluate", "seed:stick-insect", "--world", "rail:hind", "--steps", "-5"], "--steps"),
+    (["replay", "seed:stick-insect"], "records no world"),
+    (
+        [
+            "evaluate",
+            "seed:stick-insect",
+            "--world",
+            "rail:hind",
+            "--backend",
+            "ray",
+            "--jobs",
+            "2",
+            "--steps",
+            "5",
+            "--repeats",
+            "1",
+        ],
+        "needs the ray package",
+    ),
+]
+
+
+@pytest.mark.parametrize(("argv", "message"), CLI_CASES)
+def test_a_command_line_option_out_of_range_is_one_line_and_exit_2(tmp_path, capsys, argv, message):
+    import importlib.util
+
+    if "ray" in argv and importlib.util.find_spec("ray") is not None:
+        pytest.skip("ray is installed here")
+    assert main(argv) == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and message in error, error

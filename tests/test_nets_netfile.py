@@ -94,7 +94,11 @@ HEADER = "ens3-net: 1\nneurons:\n- {id: 1, role: input}\n- {id: 2, role: output}
         (HEADER + "- {id: 2, role: hidden}\nsynapses: []\n", 5, "duplicate neuron id 2"),
         (HEADER + "synapses:\n- {from: 1, to: 2, weight: heavy}\n", 6, "expected a number"),
         (HEADER + "synapses:\n- {from: 1, to: 2, weigth: 1}\n", 6, "did you mean 'weight'"),
-        (HEADER + "synapses:\n- {from: 1, to: 2, weight: 1, delay: -1}\n", 6, "integer >= 0"),
+        (
+            HEADER + "synapses:\n- {from: 1, to: 2, weight: 1, delay: -1}\n",
+            6,
+            "integer between 0 and 1000",
+        ),
         (HEADER + "synapses:\n- {from: ghost, to: 2, weight: 1}\n", 6, "no neuron labelled"),
     ],
     ids=[

@@ -15,7 +15,7 @@ from analysis.parameters import Axis, Variation, bias, held, seed_parameter, wei
 from evo.cli.args import (
     add_length_arguments,
     add_net_argument,
-    check_lengths,
+    check_trial_options,
     input_settings,
     net_and_world,
 )
@@ -211,7 +211,7 @@ def _net_and_trial(args: argparse.Namespace):
     step, warm-up included)."""
     from analysis.experiments import Trial
 
-    check_lengths(args)
+    check_trial_options(args)
     net, world = net_and_world(args, fallback="rail:hind")
     trial = Trial(
         world=world,

@@ -61,6 +61,26 @@ def add_length_arguments(parser: argparse.ArgumentParser, *, steps: int, warmup:
     )
 
 
+def check_trial_options(args: argparse.Namespace) -> None:
+    """The trial options a command has (lengths, noise, seed, jobs, repeats, trials) in
+    their ranges, or one clear error naming the option."""
+    import math
+
+    check_lengths(args)
+    noise = getattr(args, "noise", None)
+    if noise is not None and not (math.isfinite(noise) and 0 <= noise <= 1):
+        raise InputError(f"expected a number between 0 and 1, got {noise}", key="--noise")
+    backend = getattr(args, "backend", None)
+    if backend in ("dask", "ray"):
+        from evo.evaluate import check_backend_installed
+
+        check_backend_installed(backend)
+    for flag, low in (("seed", 0), ("jobs", 1), ("repeats", 1), ("trials", 1)):
+        value = getattr(args, flag, None)
+        if value is not None and value < low:
+            raise InputError(f"expected an integer >= {low}, got {value}", key=f"--{flag}")
+
+
 def check_lengths(args: argparse.Namespace) -> None:
     """``--steps`` >= 1 and ``--warmup`` >= 0, or one clear error naming the option."""
     if args.steps < 1:

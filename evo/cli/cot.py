@@ -7,7 +7,7 @@ import csv
 from pathlib import Path
 
 from analysis.amos_study import GAITS, plot, summary, sweep, write_table
-from evo.cli.args import add_length_arguments, check_lengths
+from evo.cli.args import add_length_arguments, check_trial_options
 from nets.errors import InputError
 
 
@@ -42,7 +42,7 @@ def cmd_cot(args: argparse.Namespace) -> int:
         gaits = tuple(float(g) for g in args.gaits.split(","))
     except ValueError as err:
         raise InputError(f"--gaits: expected numbers, got {args.gaits!r}") from err
-    check_lengths(args)
+    check_trial_options(args)
     if args.repeats < 1:
         raise InputError(f"expected an integer >= 1, got {args.repeats}", key="--repeats")
     out = Path(args.out)

@@ -5,7 +5,13 @@ from __future__ import annotations
 import argparse
 import sys
 
-from evo.cli.args import add_net_argument, add_trial_options, nets_and_world, parse_weights
+from evo.cli.args import (
+    add_net_argument,
+    add_trial_options,
+    check_trial_options,
+    nets_and_world,
+    parse_weights,
+)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -31,6 +37,7 @@ def evaluate_command(args: argparse.Namespace) -> int:
 
     if args.jobs < 1:
         raise InputError(f"--jobs must be >= 1, got {args.jobs}")
+    check_trial_options(args)
     nets, args.world = nets_and_world(args, args.nets)
     world_options = parse_world_options(args.world_option)
     weights = parse_weights(args.fitness)

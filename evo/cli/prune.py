@@ -7,7 +7,13 @@ import math
 from dataclasses import replace
 from pathlib import Path
 
-from evo.cli.args import add_net_argument, add_trial_options, net_and_world, parse_weights
+from evo.cli.args import (
+    add_net_argument,
+    add_trial_options,
+    check_trial_options,
+    net_and_world,
+    parse_weights,
+)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -61,6 +67,7 @@ def prune_command(args: argparse.Namespace) -> int:
         )
     if args.noise < 0:
         raise InputError(f"expected a number >= 0, got {args.noise}", key="--noise")
+    check_trial_options(args)
     net, args.world = net_and_world(args)
     check_world(args.world)
     scenarios = resolve_scenarios(args.world, args.scenarios)

@@ -9,7 +9,7 @@ from evo.cli.args import (
     add_length_arguments,
     add_net_argument,
     add_world_argument,
-    check_lengths,
+    check_trial_options,
     net_and_world,
 )
 from nets.errors import InputError
@@ -55,7 +55,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
     net, world_name = net_and_world(args)
     parse_world_name(world_name)
-    check_lengths(args)
+    check_trial_options(args)
     if args.gui and not has_display():
         raise InputError(
             "--gui needs a display and none was found (DISPLAY is not set); "
