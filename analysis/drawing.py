@@ -272,9 +272,14 @@ def plot_traces(
     width: float = 8.0,
     dpi: int = 100,
     title: str | None = None,
+    reference: Any = None,
+    windows: Sequence[tuple[float, float]] = (),
 ) -> Figure:
-    """Every signal of a run over time, one stacked panel each (see :func:`trace_signals`)."""
+    """Every signal of a run over time, one stacked panel each (see :func:`trace_signals`);
+    a ``reference`` trace (the intact run of a stimulation) drawn grey behind each, and
+    ``windows`` (start, end on the time axis: a clamp) shaded."""
     signals, own_time = trace_signals(trace, names)
+    behind = trace_signals(reference, names)[0] if reference is not None else {}
     if not signals:
         raise InputError("the trace has no signals to plot")
     steps = len(next(iter(signals.values())))
@@ -287,6 +292,10 @@ def plot_traces(
     group_colours = {"sensor": "#1b9e77", "motor": "#d95f02", "neuron": "#444444"}
     for ax, (name, values) in zip(axes, signals.items(), strict=True):
         colour = group_colours.get(name.split(" ", 1)[0], "#444444")
+        for start, end in windows:
+            ax.axvspan(start, end, color="#fdd49e", alpha=0.5, lw=0)
+        if name in behind:
+            ax.plot(x[: len(behind[name])], behind[name], color="#aaaaaa", lw=1.0, ls="--")
         ax.plot(x[: len(values)], values, color=colour, lw=1.0)
         ax.set_ylabel(name, rotation=0, ha="right", va="center", fontsize=7)
         ax.tick_params(labelsize=6)

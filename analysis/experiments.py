@@ -12,12 +12,13 @@ from __future__ import annotations
 import csv
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from analysis.stats import PairedDifference, paired_difference
 from nets.errors import InputError
 from nets.model import Net
 from nets.runtime import CompiledNet, compile_net
@@ -160,6 +161,68 @@ def compare(
 
 
 @dataclass(frozen=True, kw_only=True)
+class RepeatedComparison:
+    """``net`` intact and manipulated on the same ``repeats`` trials (seeds ``trial.seed``
+    .. ``trial.seed + repeats - 1``: common random numbers, so the difference is the
+    manipulation's, not the noise's)."""
+
+    manipulation: str
+    intact: list[dict[str, float]]
+    manipulated: list[dict[str, float]]
+    first: Comparison
+    """The first pair of trials, traces recorded if asked for."""
+
+    def difference(self, term: str) -> PairedDifference:
+        return paired_difference(
+            [t[term] for t in self.intact], [t[term] for t in self.manipulated]
+        )
+
+    def as_dict(self) -> dict[str, Any]:
+        out = {"manipulation": self.manipulation, "repeats": len(self.intact), "terms": {}}
+        for term in self.intact[0]:
+            d = self.difference(term)
+            out["terms"][term] = {
+                "intact_mean": float(np.mean([t[term] for t in self.intact])),
+                "manipulated_mean": float(np.mean([t[term] for t in self.manipulated])),
+                "difference": d.mean,
+                "sd": d.sd,
+                "low": d.low,
+                "high": d.high,
+            }
+        return out
+
+
+def compare_repeated(
+    net: Net,
+    trial: Trial,
+    repeats: int,
+    *,
+    lesions: Sequence[Lesion] = (),
+    clamps: Sequence[Clamp] = (),
+    record: bool = False,
+) -> RepeatedComparison:
+    """:func:`compare` on ``repeats`` trials, the trial seed counting up from ``trial``'s."""
+    if repeats < 1:
+        raise InputError(f"expected an integer >= 1, got {repeats}", key="--repeats")
+    runs = [
+        compare(
+            net,
+            replace(trial, seed=trial.seed + r),
+            lesions=lesions,
+            clamps=clamps,
+            record=record and r == 0,
+        )
+        for r in range(repeats)
+    ]
+    return RepeatedComparison(
+        manipulation=runs[0].manipulation,
+        intact=[run.intact.fitness_terms for run in runs],
+        manipulated=[run.manipulated.fitness_terms for run in runs],
+        first=runs[0],
+    )
+
+
+@dataclass(frozen=True, kw_only=True)
 class LesionEffect:
     """One row of a lesion study."""
 
@@ -169,6 +232,8 @@ class LesionEffect:
     lesioned: float
     failed: bool
     terms: dict[str, float] = field(default_factory=dict)
+    difference: PairedDifference | None = None
+    """With repeats: the paired difference lesioned - intact over the trials."""
 
     @property
     def effect(self) -> float:
@@ -190,23 +255,33 @@ def lesion_study(
     lesions: Sequence[Lesion],
     *,
     term: str = "forward_distance",
+    repeats: int = 1,
 ) -> list[LesionEffect]:
-    """One trial per single lesion, ranked by the size of the change in ``term``."""
-    intact = run_manipulated(net, trial)
-    if term not in intact.fitness_terms:
-        raise InputError(f"unknown fitness term {term!r}; terms: {', '.join(intact.fitness_terms)}")
-    base = intact.fitness_terms[term]
+    """Each single lesion on the ``repeats`` trials of the intact net (seeds counting up
+    from ``trial.seed``), ranked by the size of the mean change in ``term``."""
+    if repeats < 1:
+        raise InputError(f"expected an integer >= 1, got {repeats}", key="--repeats")
+    trials = [replace(trial, seed=trial.seed + r) for r in range(repeats)]
+    intact = [run_manipulated(net, t).fitness_terms for t in trials]
+    if term not in intact[0]:
+        raise InputError(f"unknown fitness term {term!r}; terms: {', '.join(intact[0])}")
+    before = [terms[term] for terms in intact]
     rows = []
     for lesion in lesions:
-        result = run_manipulated(net, trial, lesions=[lesion])
+        results = [run_manipulated(net, t, lesions=[lesion]) for t in trials]
+        after = [r.fitness_terms[term] for r in results]
         rows.append(
             LesionEffect(
                 lesion=lesion,
                 term=term,
-                intact=base,
-                lesioned=result.fitness_terms[term],
-                failed=result.failed,
-                terms=dict(result.fitness_terms),
+                intact=float(np.mean(before)),
+                lesioned=float(np.mean(after)),
+                failed=any(r.failed for r in results),
+                terms={
+                    k: float(np.mean([r.fitness_terms[k] for r in results]))
+                    for k in results[0].fitness_terms
+                },
+                difference=paired_difference(before, after) if repeats > 1 else None,
             )
         )
     return sorted(rows, key=lambda row: -abs(row.effect) if math.isfinite(row.effect) else 0.0)

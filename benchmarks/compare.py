@@ -12,7 +12,7 @@ trials (a net scored on two scenarios costs two). Per task and method it writes,
 * ``compare.png``   best fitness so far against trials used: median and quartiles over seeds;
 * ``compare.md``    the table, the command that made it, and whether ENS3 met the goal
   (at least the best peer's median fitness, with a smaller net than NEAT's), each
-  difference with its bootstrap interval over seeds and A12 (``benchmarks/stats.py``).
+  difference with its bootstrap interval over seeds and A12 (``analysis/stats.py``).
   Text below the ``NOTES_MARKER`` line in an existing compare.md is kept.
 
 ``--resume`` reuses the runs of an existing compare.json that match (task, method,
@@ -39,8 +39,8 @@ if str(ROOT) not in sys.path:
 
 import numpy as np  # noqa: E402
 
+from analysis.stats import compare_medians  # noqa: E402
 from benchmarks.peers.common import TASKS, Evaluation, RunResult  # noqa: E402
-from benchmarks.stats import compare_medians  # noqa: E402
 
 DEFAULT_METHODS = ("ens3", "neat", "cma")
 PEERS = ("neat", "cma")
@@ -306,7 +306,7 @@ def verdict(rows: list[dict[str, Any]], variant: str = "ens3") -> str:
     Goal: median best fitness at the budget at least the best peer's, and a smaller median
     best net (hidden neurons + synapses, :func:`net_size`) than NEAT's. The re-test medians
     are quoted too, and each difference with its 95 % bootstrap interval over seeds and A12
-    (:mod:`benchmarks.stats`), so that a "met" by a hair reads as a tie.
+    (:mod:`analysis.stats`), so that a "met" by a hair reads as a tie.
     """
     by = {row["method"]: row for row in rows}
     peers = {m: by[m] for m in PEERS if m in by}

@@ -102,7 +102,8 @@ def test_cli_stimulate_json_and_lesion_table(cli, tmp_path):
     )
     assert result.returncode == 0, result.stderr
     data = json.loads(result.stdout)
-    assert data["intact"]["forward_distance"] != data["manipulated"]["forward_distance"]
+    distance = data["terms"]["forward_distance"]
+    assert data["repeats"] == 1 and distance["intact_mean"] != distance["manipulated_mean"]
     table = tmp_path / "lesions.csv"
     result = cli(
         "analyse",
@@ -121,3 +122,41 @@ def test_cli_stimulate_json_and_lesion_table(cli, tmp_path):
     lines = table.read_text().splitlines()
     assert lines[0].startswith("lesion,term,intact,lesioned,effect,failed")
     assert len(lines) == 3
+
+
+def test_repeated_stimulation_pairs_the_trials_and_gives_an_interval():
+    from analysis.experiments import Clamp, Trial, compare_repeated
+
+    net = seed_net("stick-insect")
+    trial = Trial(world="rail:hind", steps=160, seed=3)
+    dead_foot = compare_repeated(net, trial, 4, clamps=[Clamp(neuron="foot", value=0.0, start=60)])
+    distance = dead_foot.difference("forward_distance")
+    assert distance.n == 4 and distance.low <= distance.mean <= distance.high
+    assert distance.clear and distance.mean < 0  # the leg stops once its foot sensor dies
+    intact = [t["forward_distance"] for t in dead_foot.intact]
+    assert len(set(intact)) == 4  # four seeds, four noisy trials
+    blink = compare_repeated(
+        net, trial, 4, clamps=[Clamp(neuron="foot", value=1.0, start=60, end=61)]
+    )
+    assert blink.intact == dead_foot.intact  # the same intact trials: common random numbers
+    assert abs(blink.difference("forward_distance").mean) < abs(distance.mean) / 5
+
+
+def test_the_stimulation_plot_shows_the_intact_run_and_the_clamp_window():
+    from analysis.drawing import plot_traces
+    from analysis.experiments import Clamp, Trial, compare
+
+    result = compare(
+        seed_net("stick-insect"),
+        Trial(world="rail:hind", steps=80),
+        clamps=[Clamp(neuron="foot", value=0.0, start=30, end=50)],
+    )
+    dt = result.intact.net_dt
+    figure = plot_traces(
+        result.manipulated.trace, reference=result.intact.trace, windows=[(30 * dt, 50 * dt)]
+    )
+    for ax in figure.axes:
+        assert len(ax.lines) == 2  # the manipulated signal over the intact one
+        assert len(ax.patches) == 1  # the shaded clamp window
+        start, end = ax.patches[0].get_x(), ax.patches[0].get_x() + ax.patches[0].get_width()
+        assert (start, end) == pytest.approx((30 * dt, 50 * dt))

@@ -5,8 +5,9 @@ from __future__ import annotations
 import importlib.util
 from pathlib import Path
 
-import nbformat
 import pytest
+
+nbformat = pytest.importorskip("nbformat", reason="the notebooks need the analysis extra")
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "analysis" / "notebooks"
 
@@ -42,7 +43,9 @@ def test_stimulation_notebook_runs_top_to_bottom_and_draws_figures(builder):
     outputs = code_outputs(notebook)
     assert not [o for o in outputs if o.get("output_type") == "error"]
     assert len([o for o in outputs if "image/png" in o.get("data", {})]) >= 4
-    assert "foot clamped at 1" in "".join(o.get("text", "") for o in outputs)
+    text = "".join(o.get("text", "") for o in outputs)
+    assert "foot dead from step 100: forward distance change -" in text
+    assert "foot at contact, steps 100-101: forward distance change" in text
 
 
 @pytest.mark.parametrize("name", ["hysteresis.ipynb", "stimulation.ipynb"])

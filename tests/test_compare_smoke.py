@@ -17,7 +17,8 @@ sys.path.insert(0, str(ROOT))
 pytest.importorskip("neat")
 pytest.importorskip("cma")
 
-from benchmarks import compare, stats  # noqa: E402
+from analysis import stats  # noqa: E402
+from benchmarks import compare  # noqa: E402
 from benchmarks.peers.cma_adapter import CmaMethod, CmaSettings, FixedNet  # noqa: E402
 from benchmarks.peers.common import TASKS, run_method  # noqa: E402
 from benchmarks.peers.ens3_adapter import (  # noqa: E402

@@ -226,7 +226,7 @@ from IPython.display import Image, display
 
 from analysis._figure import new_figure, png_bytes
 from analysis.drawing import draw_net
-from analysis.experiments import Clamp, Trial, compare, every_synapse, lesion_study
+from analysis.experiments import Clamp, Trial, every_synapse, lesion_study
 from analysis.figures import sweep_figure
 from analysis.hysteresis import SweepConfig, sweep
 from nets import seed_net
@@ -271,34 +271,36 @@ CTr and FTi angles (2 → 9, 3 → 10) lead nowhere, so removing them changes no
 
 ## What clamping the foot sensor does
 
-From step 100 on, the foot sensor is held at 0 (the leg never feels the ground) or at 1
-(it always does).
+A single trial cannot tell an effect from the trial's noise, so each manipulation runs on
+ten trials (seeds 0-9), the intact net on the same ten: the change comes with a 95 %
+interval. From step 100 on, the foot sensor is held at 0 (the leg never feels the
+ground); for comparison it is held at 1 (contact) for two steps only.
 """),
     code(r"""
+from analysis.experiments import compare_repeated
+
 k_state = leg.index_of("swing-state")
+dead = [Clamp(neuron="foot", value=0.0, start=100)]
+blink = [Clamp(neuron="foot", value=1.0, start=100, end=102)]
+for name, clamps in (("foot dead from step 100", dead), ("foot at contact, steps 100-101", blink)):
+    result = compare_repeated(leg, trial, 10, clamps=clamps, record=True)
+    change = result.difference("forward_distance")
+    print(f"{name}: forward distance change {change.describe()} over 10 trials")
+result = compare_repeated(leg, trial, 1, clamps=dead, record=True).first
 figure = new_figure(7.0, 3.5)
 ax = figure.add_subplot()
-for value, colour in ((0.0, "#1b9e77"), (1.0, "#d95f02")):
-    result = compare(leg, trial, clamps=[Clamp(neuron="foot", value=value, start=100)])
-    print(
-        f"foot clamped at {value:g} from step 100: forward distance "
-        f"{result.intact.forward_distance:.3f} -> {result.manipulated.forward_distance:.3f}"
-    )
-    ax.plot(
-        result.manipulated.trace.neurons[:, k_state],
-        color=colour,
-        label=f"foot clamped at {value:g}",
-    )
-ax.plot(result.intact.trace.neurons[:, k_state], color="black", lw=0.8, label="intact")
-ax.axvline(100, color="grey", ls=":")
+ax.axvspan(100, len(result.intact.trace.time), color="#fdd49e", alpha=0.5, lw=0)
+ax.plot(result.intact.trace.neurons[:, k_state], color="#aaaaaa", ls="--", label="intact")
+ax.plot(result.manipulated.trace.neurons[:, k_state], color="#1b9e77", label="foot dead")
 ax.set_xlabel("step")
 ax.set_ylabel("swing-state output")
 ax.legend(fontsize="small")
 show(figure)
 """),
     md(r"""
-Either way the swing/stance rhythm loses its sensory timing and the leg covers less
-than half the ground. The state neuron is a hysteresis inside the controller; sweeping
+A dead foot sensor stops the walk: its interval lies far from zero. Two steps of false
+contact change nothing the ten trials can tell (the interval holds zero). The state
+neuron is a hysteresis inside the controller; sweeping
 the TC angle input with the foot held (0: in the air, 0.5: contact) shows its switching
 points and how contact moves them from the anterior (-1) to the posterior (+1) end of
 the TC range (the figure shows the sweep with contact).

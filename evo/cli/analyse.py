@@ -203,7 +203,14 @@ def _add_trial_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--world", help="world (default: the one the net records, else rail:hind)")
     parser.add_argument("--scenario", default="flat", help="scenario (default flat)")
     add_length_arguments(parser, steps=500)
-    parser.add_argument("--seed", type=int, default=0, help="trial seed (default 0)")
+    parser.add_argument("--seed", type=int, default=0, help="first trial seed (default 0)")
+    parser.add_argument(
+        "--repeats",
+        type=int,
+        default=1,
+        help="trials, seeds SEED, SEED+1, ...; intact and manipulated nets on the same ones, "
+        "with a 95 %% interval of the difference (default 1)",
+    )
 
 
 def _net_and_trial(args: argparse.Namespace):
@@ -339,14 +346,17 @@ def cmd_lesion(args: argparse.Namespace) -> int:
     lesions += every_neuron(net) if args.all_neurons else []
     if not lesions:
         raise InputError("name lesions with --remove, --all-synapses or --all-neurons")
-    rows = lesion_study(net, trial, lesions, term=args.term)
+    rows = lesion_study(net, trial, lesions, term=args.term, repeats=args.repeats)
     width = max(len(row.lesion.label) for row in rows)
     print(f"{'lesion':<{width}}  {'intact':>10}  {'lesioned':>10}  {'effect':>10}  ({args.term})")
     for row in rows:
         failed = "  failed" if row.failed else ""
+        interval = (
+            f"  [{row.difference.low:+.4f}, {row.difference.high:+.4f}]" if row.difference else ""
+        )
         print(
             f"{row.lesion.label:<{width}}  {row.intact:10.4f}  {row.lesioned:10.4f}  "
-            f"{row.effect:10.4f}{failed}"
+            f"{row.effect:10.4f}{interval}{failed}"
         )
     if args.out:
         write_lesion_table(rows, args.out)
@@ -355,32 +365,46 @@ def cmd_lesion(args: argparse.Namespace) -> int:
 
 
 def cmd_stimulate(args: argparse.Namespace) -> int:
-    from analysis.experiments import compare, parse_clamp, parse_lesion
+    from analysis.experiments import compare_repeated, parse_clamp, parse_lesion
 
     net, trial = _net_and_trial(args)
     clamps = [parse_clamp(text) for text in args.clamp]
     lesions = [parse_lesion(text) for text in args.remove]
     if not clamps and not lesions:
         raise InputError("name at least one --clamp or --remove")
-    result = compare(net, trial, lesions=lesions, clamps=clamps, record=bool(args.plot))
+    result = compare_repeated(
+        net, trial, args.repeats, lesions=lesions, clamps=clamps, record=bool(args.plot)
+    )
     if args.plot:
         from analysis.drawing import plot_traces
 
-        plot_traces(result.manipulated.trace, path=args.plot, title=result.manipulation)
-    intact, changed = result.intact.fitness_terms, result.manipulated.fitness_terms
-    if args.json:
-        print(
-            json.dumps(
-                {"manipulation": result.manipulation, "intact": intact, "manipulated": changed}
-            )
+        first = result.first
+        dt = first.intact.net_dt
+        windows = [
+            (c.start * dt, (c.end if c.end is not None else first.intact.steps_run) * dt)
+            for c in clamps
+        ]
+        title = f"{result.manipulation} (grey: intact; shaded: clamped), seed {trial.seed}"
+        plot_traces(
+            first.manipulated.trace,
+            path=args.plot,
+            title=title,
+            reference=first.intact.trace,
+            windows=windows,
         )
+    if args.json:
+        print(json.dumps(result.as_dict()))
         return 0
-    print(f"manipulation: {result.manipulation}")
-    print(f"{'term':<20}  {'intact':>10}  {'manipulated':>11}  {'change':>10}")
-    for key in intact:
+    print(f"manipulation: {result.manipulation}, {args.repeats} trial(s) each")
+    print(f"{'term':<20}  {'intact':>10}  {'manipulated':>11}  change [95 % interval]")
+    for term, row in result.as_dict()["terms"].items():
+        interval = (
+            f"{row['difference']:+.4f} [{row['low']:+.4f}, {row['high']:+.4f}]"
+            if args.repeats > 1
+            else f"{row['difference']:+.4f}"
+        )
         print(
-            f"{key:<20}  {intact[key]:10.4f}  {changed[key]:11.4f}  "
-            f"{changed[key] - intact[key]:10.4f}"
+            f"{term:<20}  {row['intact_mean']:10.4f}  {row['manipulated_mean']:11.4f}  {interval}"
         )
     if args.plot:
         print(f"wrote {args.plot}")
