@@ -70,6 +70,39 @@ class TrialJob:
     """World settings as sorted (name, value) pairs (hashable: the worker's task cache key)."""
 
 
+def trial_jobs(
+    nets: Sequence[tuple[int, Net]],
+    *,
+    world: str,
+    scenarios: Sequence[str],
+    trials: int,
+    steps: int,
+    warmup: int,
+    noise: float,
+    seed_of: Callable[[int, int, int], int],
+    world_options: tuple[tuple[str, Any], ...] = (),
+) -> list[TrialJob]:
+    """Every trial of ``(individual, net)`` pairs: nets x scenarios x trials, in that order,
+    each seeded by ``seed_of(individual, scenario index, trial)``."""
+    return [
+        TrialJob(
+            individual=individual,
+            world=world,
+            net=net,
+            scenario=scenario,
+            trial=trial,
+            steps=steps,
+            warmup=warmup,
+            noise=noise,
+            seed=seed_of(individual, s, trial),
+            world_options=world_options,
+        )
+        for individual, net in nets
+        for s, scenario in enumerate(scenarios)
+        for trial in range(trials)
+    ]
+
+
 @dataclass(frozen=True)
 class TrialReport:
     """A trial's fitness terms, or the error that stopped it."""

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from evo.evaluate import Evaluator, TrialJob
+from evo.evaluate import Evaluator, trial_jobs
 from evo.tasks import (
     check_fitness_terms,
     check_world,
@@ -126,23 +126,17 @@ def evaluate_nets(
     weights = dict(weights or task_terms(world)[1])
     check_fitness_terms(world, weights)
     net_names = list(nets)
-    jobs_list = [
-        TrialJob(
-            individual=k,
-            world=world,
-            net=nets[name],
-            scenario=scenario,
-            trial=r,
-            steps=steps,
-            warmup=warmup,
-            noise=noise,
-            seed=evaluation_seed(seed, s, r),
-            world_options=option_items(world_options or {}),
-        )
-        for k, name in enumerate(net_names)
-        for s, scenario in enumerate(names)
-        for r in range(repeats)
-    ]
+    jobs_list = trial_jobs(
+        [(k, nets[name]) for k, name in enumerate(net_names)],
+        world=world,
+        scenarios=names,
+        trials=repeats,
+        steps=steps,
+        warmup=warmup,
+        noise=noise,
+        seed_of=lambda k, s, r: evaluation_seed(seed, s, r),
+        world_options=option_items(world_options or {}),
+    )
     results: dict[tuple[int, str], list] = {}
     with Evaluator(jobs=jobs, backend=backend, scheduler=scheduler) as evaluator:
         for report in evaluator.run(jobs_list):

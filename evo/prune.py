@@ -37,7 +37,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
-from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, trial_seed
+from evo.evaluate import Evaluator, TrialReport, fitness_of, trial_jobs, trial_seed
 from nets import Net
 from nets.edit import remove_neurons
 
@@ -233,22 +233,17 @@ def trial_scorer(
     ``on_score(net, fitness)`` is called after each scoring (e.g. to charge a budget)."""
 
     def score(net: Net) -> float:
-        jobs = [
-            TrialJob(
-                individual=individual,
-                world=world,
-                net=net,
-                scenario=scenario,
-                trial=trial,
-                steps=steps,
-                warmup=warmup,
-                noise=noise,
-                seed=trial_seed(seed, generation, individual, s, trial),
-                world_options=world_options,
-            )
-            for s, scenario in enumerate(scenarios)
-            for trial in range(trials)
-        ]
+        jobs = trial_jobs(
+            [(individual, net)],
+            world=world,
+            scenarios=scenarios,
+            trials=trials,
+            steps=steps,
+            warmup=warmup,
+            noise=noise,
+            seed_of=lambda i, s, trial: trial_seed(seed, generation, i, s, trial),
+            world_options=world_options,
+        )
         reports: list[TrialReport] = list(evaluator.run(jobs))
         value, _, _ = fitness_of(reports, weights)
         if on_score is not None:

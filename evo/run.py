@@ -26,7 +26,7 @@ import numpy as np
 
 from evo.config import RunConfig
 from evo.control import apply_control, changes, control_text
-from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, trial_seed
+from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, trial_jobs, trial_seed
 from evo.islands import breed, island_best, on_islands
 from evo.population import Individual, initial_population
 from evo.prune import PruneResult, config_scorer, prune_net
@@ -58,23 +58,19 @@ def generation_jobs(
 ) -> list[TrialJob]:
     """Every trial of a generation: individuals x scenarios x trials, seeded by their
     coordinates (the evaluation the loop runs, and the benchmark times)."""
-    return [
-        TrialJob(
-            individual=ind.id,
-            world=config.world,
-            net=ind.net,
-            scenario=scenario,
-            trial=trial,
-            steps=config.steps,
-            warmup=config.warmup,
-            noise=config.noise,
-            seed=trial_seed(config.seed, generation, ind.id, s, trial),
-            world_options=option_items(config.world_options),
-        )
-        for ind in population
-        for s, scenario in enumerate(config.scenarios)
-        for trial in range(config.trials)
-    ]
+    return trial_jobs(
+        [(ind.id, ind.net) for ind in population],
+        world=config.world,
+        scenarios=config.scenarios,
+        trials=config.trials,
+        steps=config.steps,
+        warmup=config.warmup,
+        noise=config.noise,
+        seed_of=lambda individual, s, trial: trial_seed(
+            config.seed, generation, individual, s, trial
+        ),
+        world_options=option_items(config.world_options),
+    )
 
 
 class Evolution:

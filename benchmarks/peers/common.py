@@ -21,7 +21,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, trial_seed
+from evo.evaluate import Evaluator, TrialReport, fitness_of, trial_jobs, trial_seed
 from nets import Net
 
 RETEST_GENERATION = 1_000_000
@@ -213,22 +213,16 @@ def evaluate_nets(
     ids: Sequence[int],
 ) -> list[float]:
     """Fitness of each net (NaN if a trial failed): the one fitness function of the benchmark."""
-    jobs = [
-        TrialJob(
-            individual=ids[k],
-            world=task.world,
-            net=net,
-            scenario=scenario,
-            trial=trial,
-            steps=task.steps,
-            warmup=task.warmup,
-            noise=task.noise,
-            seed=trial_seed(run_seed, generation, ids[k], s, trial),
-        )
-        for k, net in enumerate(nets)
-        for s, scenario in enumerate(task.scenarios)
-        for trial in range(task.trials)
-    ]
+    jobs = trial_jobs(
+        list(zip(ids, nets, strict=True)),
+        world=task.world,
+        scenarios=task.scenarios,
+        trials=task.trials,
+        steps=task.steps,
+        warmup=task.warmup,
+        noise=task.noise,
+        seed_of=lambda individual, s, trial: trial_seed(run_seed, generation, individual, s, trial),
+    )
     reports: dict[int, list[TrialReport]] = {ids[k]: [] for k in range(len(nets))}
     for report in evaluator.run(jobs):
         reports[report.individual].append(report)
