@@ -198,16 +198,16 @@ def _copy_configs(pipeline: Pipeline, source: Path, out: Path) -> None:
     data = yaml.safe_load(source.read_text(encoding="utf-8"))
     for leg in LEGS:
         copy = out / "configs" / f"{leg}-{pipeline.legs[leg].name}"
-        write_atomic(copy, _with_absolute_refs(pipeline.legs[leg]))
+        write_atomic(copy, with_absolute_refs(pipeline.legs[leg]))
         data["legs"][leg] = str(copy.relative_to(out))
     copy = out / "configs" / pipeline.hexapod.name
-    write_atomic(copy, _with_absolute_refs(pipeline.hexapod))
+    write_atomic(copy, with_absolute_refs(pipeline.hexapod))
     data["hexapod"] = str(copy.relative_to(out))
     header = f"# {source}, with the run configs it names copied to configs/\n"
     write_atomic(out / "pipeline.yaml", header + yaml.safe_dump(data, sort_keys=False))
 
 
-def _with_absolute_refs(config: Path) -> str:
+def with_absolute_refs(config: Path) -> str:
     """A run config's text, its net file references (seeds, co-evolution seeds) made
     absolute so that a copy elsewhere names the same files; as written if it has none."""
     text = config.read_text(encoding="utf-8")

@@ -14,6 +14,7 @@ import sys
 from evo.cli import (
     analyse,
     assemble,
+    compare,
     cot,
     evaluate,
     evolve,
@@ -38,6 +39,7 @@ COMMANDS = (
     evolve,
     pipeline,
     status,
+    compare,
     evaluate,
     prune,
     analyse,

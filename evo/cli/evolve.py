@@ -26,6 +26,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="replace --out if it holds an earlier run (never other files)",
     )
     evolve.add_argument("--seed", type=int, help="override the config's seed")
+    evolve.add_argument(
+        "--seeds",
+        metavar="LIST",
+        help="a batch: one run per seed (0-9, 1,3,5) into --out/seed-N, with summary.csv and "
+        "bands.png; --resume DIR continues a batch",
+    )
     evolve.add_argument("--generations", type=int, help="override the generation limit")
     evolve.add_argument(
         "--jobs",
@@ -71,6 +77,8 @@ def evolve_command(args: argparse.Namespace) -> int:
         "scheduler": args.scheduler,
         "progress": not args.no_progress and sys.stderr.isatty(),
     }
+    if args.seeds or (args.resume and (Path(args.resume) / "batch.yaml").is_file()):
+        return batch_command(args, parallel)
     if args.resume:
         if args.config or args.out or args.seed is not None:
             raise InputError(
@@ -94,4 +102,37 @@ def evolve_command(args: argparse.Namespace) -> int:
             f"{out}: generation {best['generation']}, best fitness {best['best_fitness']:.4g}, "
             f"best net {out}/best.yaml"
         )
+    return 0
+
+
+def batch_command(args: argparse.Namespace, parallel: dict) -> int:
+    """``--seeds``: a batch of runs (see evo.batch)."""
+    from evo.batch import parse_seeds, run_batch
+    from nets.errors import InputError
+
+    if args.seed is not None or args.generations is not None or args.overwrite:
+        raise InputError(
+            "a batch takes neither --seed, --generations nor --overwrite", key="--seeds"
+        )
+    if args.resume:
+        out, seeds, config = args.resume, None, None
+    else:
+        if not args.config or not args.out:
+            raise InputError("a batch needs CONFIG and --out DIR", key="--seeds")
+        out, seeds, config = args.out, parse_seeds(args.seeds), args.config
+
+    def echo(line: str) -> None:
+        print(f"ens3: {line}", file=sys.stderr, flush=True)
+
+    rows = run_batch(
+        config,
+        out,
+        seeds,
+        resume=bool(args.resume),
+        jobs=parallel["jobs"],
+        backend=parallel["backend"],
+        scheduler=parallel["scheduler"],
+        echo=echo,
+    )
+    print(f"{out}: {len(rows)} seeds, summary {Path(out) / 'summary.csv'}")
     return 0
