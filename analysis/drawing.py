@@ -201,6 +201,29 @@ def _colour_nodes(net: Net, nodes: Mapping[int, Circle], activity: Sequence[floa
         nodes[neuron.id].set_facecolor(ACTIVITY(ACTIVITY_RANGE(value)))
 
 
+def read_trace_csv(path: str | Path, net: Net) -> np.ndarray:
+    """The neuron outputs of a ``replay --trace`` CSV (its ``neuron:`` columns) as steps x
+    neurons, checked against ``net``'s neurons."""
+    import csv
+
+    from nets.files import read_text
+
+    rows = list(csv.reader(read_text(path, "trace").splitlines()))
+    if not rows:
+        raise InputError("the trace is empty", file=path)
+    columns = [k for k, name in enumerate(rows[0]) if name.startswith("neuron:")]
+    if len(columns) != len(net.neurons):
+        raise InputError(
+            f"the trace has {len(columns)} neuron columns, the net {len(net.neurons)} neurons; "
+            "was it recorded with this net?",
+            file=path,
+        )
+    try:
+        return np.array([[float(row[k]) for k in columns] for row in rows[1:]], dtype=float)
+    except (ValueError, IndexError):
+        raise InputError("the trace has a row that is not numbers", file=path) from None
+
+
 def animate_activity(
     net: Net,
     trace: np.ndarray,

@@ -238,3 +238,32 @@ def test_an_animation_must_be_named_gif_and_is_refused_before_any_work(cli, tmp_
     assert replay.returncode == 2 and "expected a .gif file name" in replay.stderr
     typo = cli("replay", "seed:stick-insect", "--world", "rail:hind", "--gait", "gait.pgn")
     assert typo.returncode == 2 and "gait.pgn: cannot write a figure as .pgn" in typo.stderr
+
+
+def test_net_draw_animates_the_trace_csv_that_replay_writes(tmp_path):
+    from PIL import Image
+
+    from evo.cli import main
+
+    trace, gif = tmp_path / "trace.csv", tmp_path / "activity.gif"
+    argv = ["replay", "seed:stick-insect", "--world", "rail:hind", "--steps", "10"]
+    assert main([*argv, "--trace", str(trace)]) == 0
+    draw = ["net", "draw", "seed:stick-insect", "--out", str(tmp_path / "n.png")]
+    assert main([*draw, "--gif", str(gif), "--trace", str(trace)]) == 0
+    assert Image.open(gif).n_frames == 30  # every step of the trace, warm-up included
+    assert (
+        main(
+            [
+                "net",
+                "draw",
+                "seed:oscillator",
+                "--out",
+                str(tmp_path / "o.png"),
+                "--gif",
+                str(gif),
+                "--trace",
+                str(trace),
+            ]
+        )
+        == 2
+    )  # another net's trace

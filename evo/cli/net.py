@@ -180,9 +180,9 @@ def register_draw(net_subparsers: argparse._SubParsersAction) -> None:
     draw.add_argument("--gif", metavar="GIF", help="also animate activity over a run")
     draw.add_argument(
         "--trace",
-        metavar="NPY",
-        help="recorded outputs for --gif (steps x neurons .npy); without it the "
-        "net runs --steps updates from reset under --input values",
+        metavar="CSV_OR_NPY",
+        help="recorded outputs for --gif: the CSV of 'ens3 replay --trace' or a steps x "
+        "neurons .npy; without it the net runs --steps updates from reset under --input",
     )
     draw.add_argument("--steps", type=int, default=60, help="updates for --gif (default 60)")
     draw.add_argument(
@@ -207,7 +207,7 @@ def cmd_draw(args: argparse.Namespace) -> int:
     print(f"wrote {args.out}")
     if args.gif:
         if args.trace:
-            trace = _load_trace(args.trace)
+            trace = _load_trace(args.trace, net)
         else:
             from analysis.dynamics import run_constant
 
@@ -217,8 +217,18 @@ def cmd_draw(args: argparse.Namespace) -> int:
     return 0
 
 
-def _load_trace(path: str) -> np.ndarray:
+def _load_trace(path: str, net: Net) -> np.ndarray:
+    """Neuron outputs per step: the ``neuron:`` columns of a ``replay --trace`` CSV, or a
+    steps x neurons .npy array; one clear error for anything else."""
+    if Path(path).suffix.lower() == ".csv":
+        from analysis.drawing import read_trace_csv
+
+        return read_trace_csv(path, net)
     try:
         return np.load(Path(path), allow_pickle=False)
-    except (OSError, ValueError) as err:
-        raise InputError(f"cannot read trace {path}: {err}") from None
+    except (OSError, ValueError, EOFError):
+        raise InputError(
+            "cannot read the trace: expected the CSV of 'ens3 replay --trace' or a .npy array "
+            "of steps x neurons",
+            file=path,
+        ) from None
