@@ -40,6 +40,7 @@ from typing import Any
 
 from evo.config import RunConfig
 from evo.population import Individual
+from evo.trust import read_verified, write_signed
 from nets import Net
 from nets.errors import InputError
 from nets.files import write_atomic
@@ -75,6 +76,7 @@ WRITTEN_FILES = (
     "control.yaml",
     "setup.pkl",
     "checkpoint.pkl",
+    "*.pkl.sig",
     "log.csv",
     "lineage.csv",
     "events.log",
@@ -205,7 +207,7 @@ class RunStore:
             (staging / "best").mkdir()
             write_atomic(staging / "config.yaml", config_text)
             write_atomic(staging / self.control.name, control_text)
-            write_atomic(staging / self.setup.name, pickle.dumps(state))
+            write_signed(staging / self.setup.name, pickle.dumps(state))
             os.chmod(staging, 0o777 & ~_umask())
             try:
                 os.rename(staging, self.path)  # replaces an empty folder, never a full one
@@ -280,8 +282,9 @@ class RunStore:
             raise InputError(
                 "not a run directory (no setup.pkl or checkpoint.pkl)", file=path, key=key
             )
+        data = read_verified(source)  # never unpickle what this user's runs did not write
         try:
-            state = pickle.loads(source.read_bytes())
+            state = pickle.loads(data)
         except Exception as err:  # noqa: BLE001 - a damaged file is the user's to know about
             raise InputError(f"cannot read {source.name}: {err}", file=path) from None
         if not isinstance(state, RunState) or state.version != CHECKPOINT_VERSION:
@@ -290,7 +293,7 @@ class RunStore:
 
     # ---- writing ---------------------------------------------------------------------
     def save_checkpoint(self, state: RunState) -> None:
-        write_atomic(self.checkpoint, pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
+        write_signed(self.checkpoint, pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
 
     def write_logs(
         self,

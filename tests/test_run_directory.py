@@ -60,7 +60,7 @@ def test_overwrite_deletes_only_what_ens3_wrote(tmp_path, capsys):
 
 
 def test_a_kill_during_set_up_leaves_no_half_run(tmp_path, monkeypatch):
-    import evo.store as store
+    import evo.trust as store
 
     config = write_config(tmp_path)
     out = tmp_path / "run"
@@ -96,3 +96,24 @@ def test_the_lock_names_its_holder(tmp_path):
     other = RunStore(tmp_path)
     with pytest.raises(InputError, match=f"in use by pid {os.getpid()} on host"):
         other.lock()
+
+
+def test_run_state_that_this_user_did_not_write_is_never_unpickled(tmp_path, capsys):
+    import pickle
+
+    config = write_config(tmp_path)
+    out = tmp_path / "run"
+    assert main(["evolve", str(config), "--out", str(out), "--no-progress"]) == 0
+    marker = tmp_path / "pwned"
+
+    class Payload:
+        def __reduce__(self):
+            return (open, (str(marker), "w"))
+
+    (out / "checkpoint.pkl").write_bytes(pickle.dumps(Payload()))  # a crafted run state
+    capsys.readouterr()
+    for argv in (["evolve", "--resume", str(out)], ["status", str(out)]):
+        assert main(argv) == 2
+        error = capsys.readouterr().err
+        assert "not signed with this user's ens3 key" in error and error.count("\n") == 1
+    assert not marker.exists()
