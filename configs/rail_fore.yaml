@@ -15,9 +15,8 @@ seed: 1
 generations: 50
 fitness:
   paced_distance: {0: 0.2, 15: 1.0}   # little reward for moving forward at first ...
-  tc_amplitude: {0: 0.5, 15: 0.0}      # ... a high one for swinging the leg, then none
-  jerk: {0: -0.3, 15: 0.0}             # smooth at first; later the fore leg, whose full
-                                       # swing is slow, may trade smoothness for speed
+  smooth_oscillation: {0: 0.5, 15: 0.0}  # ... a high one for smooth oscillation (2.1.4);
+                                       # not the TC swing: a full fore swing is too slow
 cost:                                  # free growth first, costs once the leg walks
   neuron: {0: 0.0, 35: 0.02}
   synapse: {0: 0.0, 35: 0.005}
