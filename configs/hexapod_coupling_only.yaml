@@ -3,7 +3,7 @@
 # hexapod gains over the uncoupled assembly is the coupling's.
 #   ens3 evolve configs/hexapod_coupling_only.yaml --jobs 2
 # Same settings and cost as configs/hexapod_from_rail.yaml (~45 s per generation on 2 cores);
-# 45 generations made configs/nets/hexapod_coupled_rail_legs.yaml (see README).
+# 45 generations made configs/nets/shuffling/hexapod_coupled_rail_legs.yaml (see README).
 world: hexapod
 scenarios: [flat]
 steps: 150
@@ -28,9 +28,9 @@ variation:                   # the legs already walk: weights and new synapses, 
   delete_synapse: {probability: 0.02}
   delete_neuron: {probability: 0.0}
 coevolution:
-  fore: [{net: nets/fore.yaml, frozen: true}]   # the rail legs as they are
-  middle: [{net: nets/middle.yaml, frozen: true}]
-  hind: [{net: nets/hind.yaml, frozen: true}]
+  fore: [{net: nets/shuffling/fore.yaml, frozen: true}]   # the rail legs as they are
+  middle: [{net: nets/shuffling/middle.yaml, frozen: true}]
+  hind: [{net: nets/shuffling/hind.yaml, frozen: true}]
   coupling: [seed:coupling-none, seed:coupling-ipsilateral]
   coupling_mode: any         # contralateral copies start in phase: only 'any' can split them
   partners: best

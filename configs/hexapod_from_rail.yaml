@@ -3,7 +3,7 @@
 # co-evolved with a coupling net on the hexapod (thesis 2.1.4).
 #   ens3 evolve configs/hexapod_from_rail.yaml --jobs 2
 # About 32 teams x 2 trials per generation (150 steps each): ~45 s per generation on 2 idle
-# cores. 22 generations made configs/nets/hexapod_coevolved.yaml (see README).
+# cores. 22 generations made configs/nets/shuffling/hexapod_coevolved.yaml (see README).
 world: hexapod
 scenarios: [flat]
 steps: 150
@@ -28,9 +28,9 @@ variation:                   # the legs already walk: weights and new synapses, 
   delete_synapse: {probability: 0.02}
   delete_neuron: {probability: 0.0}
 coevolution:
-  fore: [nets/fore.yaml]     # paths relative to this file
-  middle: [nets/middle.yaml]
-  hind: [nets/hind.yaml]
+  fore: [nets/shuffling/fore.yaml]     # paths relative to this file
+  middle: [nets/shuffling/middle.yaml]
+  hind: [nets/shuffling/hind.yaml]
   coupling: [seed:coupling-none, seed:coupling-ipsilateral]
   coupling_mode: any         # contralateral copies start in phase: only 'any' can split them
   partners: best

@@ -149,7 +149,7 @@ def test_self_loop_of_gain_at_most_one_is_listed_without_a_loop():
 
 
 def test_nets_without_positive_self_feedback_have_no_hysteresis_entries():
-    small = resolve_net("configs/nets/hind_small.yaml")
+    small = resolve_net("configs/nets/shuffling/hind_small.yaml")
     (self_loop,) = [s for s in small.synapses if s.source == s.target]
     assert self_loop.weight < 0  # self-inhibition makes no bistability
     assert hysteresis_elements(small) == []
@@ -186,7 +186,7 @@ def test_stick_insect_depends_on_its_foot_sensor_and_not_on_unconnected_ones(sti
 
 
 def test_many_sensors_are_lesioned_by_kind_over_the_legs():
-    net = resolve_net("configs/nets/hexapod_coevolved.yaml")
+    net = resolve_net("configs/nets/shuffling/hexapod_coevolved.yaml")
     labels = [f"{leg}.{kind}" for leg in ("R1", "R2", "R3", "L1", "L2", "L3")
               for kind in ("TC-angle", "CTr-angle", "FTi-angle", "foot")]  # fmt: skip
     groups = sensor_groups(net, labels)

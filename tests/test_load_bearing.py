@@ -28,7 +28,7 @@ def trial(net, world, steps=120, seed=0):
 
 
 def test_a_walking_leg_on_the_default_rail_is_fully_supported():
-    result = trial(load_net(ROOT / "configs/nets/hind.yaml"), make_world("rail:hind"))
+    result = trial(load_net(ROOT / "configs/nets/shuffling/hind.yaml"), make_world("rail:hind"))
     assert result.forward_distance > 0.2
     assert result.support == pytest.approx(1.0)
     assert result.carried_distance == pytest.approx(result.forward_distance, rel=1e-9)
@@ -36,7 +36,7 @@ def test_a_walking_leg_on_the_default_rail_is_fully_supported():
 
 def test_on_a_low_stop_a_leg_that_does_not_push_down_drops_the_body_and_earns_little():
     world = make_world("rail:hind", rail_clearance=LOW_STOP)
-    result = trial(load_net(ROOT / "configs/nets/hind.yaml"), world)
+    result = trial(load_net(ROOT / "configs/nets/shuffling/hind.yaml"), world)
     # the body sits on the stop, 0.04 ul below standing height, most of the time
     assert result.body_height < world.standing_height - 0.03
     assert result.support < 0.6

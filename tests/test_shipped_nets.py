@@ -1,4 +1,5 @@
-"""Nets shipped in configs/nets: they load and walk their world forward."""
+"""Nets shipped in configs/nets: they load and walk their world forward; the rail legs
+step as the thesis' legs did (a walking pace, full swings, marked swing and stance)."""
 
 from __future__ import annotations
 
@@ -20,8 +21,8 @@ NETS = Path(__file__).parents[1] / "configs" / "nets"
         ("fore", "rail:fore", 150),
         ("middle", "rail:middle", 150),
         ("hind", "rail:hind", 150),
-        ("hind_small", "rail:hind", 150),
-        ("hexapod_coevolved", "hexapod", 150),
+        ("shuffling/hind_small", "rail:hind", 150),
+        ("shuffling/hexapod_coevolved", "hexapod", 150),
         ("amos_evolved", "hexapod:amos", 400),
     ],
 )
@@ -38,9 +39,9 @@ def hexapod_pairs(name: str):
     from nets import seed_net
     from nets.connector import assemble
 
-    rail_legs = [load_net(NETS / f"{leg}.yaml") for leg in ("fore", "middle", "hind")]
+    rail_legs = [load_net(NETS / "shuffling" / f"{leg}.yaml") for leg in ("fore", "middle", "hind")]
     uncoupled = assemble(*rail_legs, seed_net("coupling-none"))
-    team = load_net(NETS / f"{name}.yaml")
+    team = load_net(NETS / "shuffling" / f"{name}.yaml")
     world = make_world("hexapod")
     for seed in (0, 1):
         yield tuple(
@@ -67,3 +68,18 @@ def test_rail_legs_unchanged_but_coupled_carry_the_body_the_uncoupled_ones_drop(
         assert team.support > 0.55 > 0.5 > plain.support
         assert team.forward_distance > 0.2
         assert team.carried_distance > 2 * plain.carried_distance
+
+
+@pytest.mark.parametrize("leg", ["fore", "middle", "hind"])
+def test_shipped_rail_legs_step_at_a_walking_pace_with_full_swings(leg):
+    net = load_net(NETS / f"{leg}.yaml")
+    world = make_world(f"rail:{leg}")
+    for seed in (0, 1):
+        result = run_trial(net, world, load_scenario("flat"), 320, seed, warmup=20)
+        assert 0.4 <= result.step_frequency <= 1.2, result.step_frequency
+        assert result.tc_amplitude >= 0.4  # at least 40 % of the TC range in every cycle
+        assert 0.3 <= result.duty_factor <= 0.8  # marked swing and stance
+        assert result.mean_speed >= 0.048  # the open-loop calibration's speed
+    hidden, synapses = net.size
+    assert hidden <= 3 and synapses <= 20
+    world.close()
