@@ -31,4 +31,4 @@ variation:
   insert_neuron: {probability: 0.04, connectivity: 0.5, max_hidden: 3, sigma: 1.5}
   delete_synapse: {probability: 0.04}
   delete_neuron: {probability: 0.04}
-prune: {evaluations: 60, tolerance: 0.03}   # the best net, pruned: best-pruned.yaml
+prune: {evaluations: 60, tolerance: 0.05}   # the best net, pruned: best-pruned.yaml
