@@ -22,7 +22,7 @@ def walker(world_name: str):
     """A net that lifts its feet in this world."""
     if world_name.startswith("rail"):
         return seed_net("stick-insect")
-    return load_net(NETS / "hexapod_coevolved.yaml")
+    return load_net(NETS / "shuffling" / "hexapod_coevolved.yaml")
 
 
 @pytest.mark.parametrize("level", [0.0, -0.013, 0.0237])

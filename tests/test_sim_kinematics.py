@@ -41,7 +41,7 @@ CASES = [
     ("rail:fore", f"{NETS}/fore.yaml"),
     ("rail:middle", f"{NETS}/middle.yaml"),
     ("rail:hind", f"{NETS}/hind.yaml"),
-    ("hexapod", f"{NETS}/hexapod_coevolved.yaml"),
+    ("hexapod", f"{NETS}/shuffling/hexapod_coevolved.yaml"),
     ("hexapod", "empty"),
     ("hexapod:amos", f"{NETS}/amos_evolved.yaml"),
 ]
