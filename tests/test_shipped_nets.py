@@ -23,6 +23,7 @@ NETS = Path(__file__).parents[1] / "configs" / "nets"
         ("hind", "rail:hind", 150),
         ("shuffling/hind_small", "rail:hind", 150),
         ("shuffling/hexapod_coevolved", "hexapod", 150),
+        ("hexapod_pipeline", "hexapod", 150),
         ("amos_evolved", "hexapod:amos", 400),
     ],
 )
