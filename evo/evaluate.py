@@ -22,11 +22,12 @@ from typing import Any
 
 import numpy as np
 
+from evo.streams import Stream
 from evo.tasks import task_for
 from nets import Net
 from nets.errors import InputError
 
-TRIAL_STREAM = 0
+TRIAL_STREAM = Stream.TRIAL
 """First word of a trial's seed key; other streams (selection, variation) use others."""
 BACKENDS = ("loky", "dask", "ray")
 BACKEND_PACKAGES = {"dask": ("distributed", "ens3[cluster]"), "ray": ("ray", "ray")}

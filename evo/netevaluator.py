@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from evo.evaluate import Evaluator, trial_jobs
+from evo.streams import Stream
 from evo.tasks import (
     check_fitness_terms,
     check_world,
@@ -30,7 +31,7 @@ from nets import Net
 from nets.errors import InputError
 from nets.yamlio import suggest
 
-EVALUATION_STREAM = 101
+EVALUATION_STREAM = Stream.EVALUATION
 """First word after the run seed in evaluation seed keys, apart from evolution's streams."""
 
 

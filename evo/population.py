@@ -20,11 +20,12 @@ import numpy as np
 
 from evo.config import RunConfig
 from evo.selection import select
+from evo.streams import Stream
 from evo.variation import SynapseRule, vary
 from nets import Net
 
-VARIATION_STREAM = 2
-SELECTION_STREAM = 1
+VARIATION_STREAM = Stream.VARIATION
+SELECTION_STREAM = Stream.SELECTION
 
 
 @dataclass(frozen=True, kw_only=True)

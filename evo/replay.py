@@ -13,10 +13,11 @@ import json
 import numpy as np
 
 from evo.store import RunState, RunStore, to_csv
+from evo.streams import Stream
 from evo.tasks import option_items, task_for
 from nets.files import write_atomic
 
-REPLAY_STREAM = 3
+REPLAY_STREAM = Stream.REPLAY
 
 
 def replay_seed(run_seed: int, scenario: int) -> int:

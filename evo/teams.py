@@ -29,7 +29,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-PARTNER_STREAM = 4
+from evo.streams import Stream
+
+PARTNER_STREAM = Stream.PARTNERS
 """First word after the run seed of partner-choice generators (see evo.population)."""
 
 

@@ -53,14 +53,15 @@ from evo.prune import PruneResult, max_evaluations
 from evo.run import Evolution, due_for_trials, start_run
 from evo.schedule import Schedule
 from evo.setup import Prepared, check_semantics
+from evo.streams import Stream
 from evo.tasks import interface_of, interface_world
 from nets import Net, Synapse
 from nets.seeds.basic import empty
 
-DIRECT_SEED_STREAM = 7
+DIRECT_SEED_STREAM = Stream.DIRECT_SEED
 """SeedSequence word of the 'direct' seed net's weights (apart from the engine's streams)."""
 
-CMA_PHASE_STREAM = 8
+CMA_PHASE_STREAM = Stream.CMA_PHASE
 """SeedSequence word of the CMA parameter phase's samples (apart from the engine's streams)."""
 
 CMA_PHASE_SIGMA = 0.3
