@@ -76,7 +76,6 @@ WRITTEN_FILES = (
     "control.yaml",
     "setup.pkl",
     "checkpoint.pkl",
-    "*.pkl.sig",
     "log.csv",
     "lineage.csv",
     "events.log",

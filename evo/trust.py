@@ -1,9 +1,9 @@
 """Run state is pickled; a pickle from elsewhere could run code when read. Each state file
-a run writes gets a signature (HMAC-SHA256 under a key of this user's, kept 0600 in
-``~/.config/ens3/state.key`` or ``$ENS3_STATE_KEY``), and ens3 unpickles only files whose
-signature it verifies: runs made by this user on this machine (or where the key was
-copied). A run directory received from someone else is refused, with the way out: start
-it afresh from its config.yaml.
+a run writes carries a signature (HMAC-SHA256 under a key of this user's, kept 0600 in
+``~/.config/ens3/state.key`` or ``$ENS3_STATE_KEY``) in front of its data, and ens3
+unpickles only files whose signature it verifies: runs made by this user on this machine
+(or where the key was copied). A run directory received from someone else is refused,
+with the way out: start it afresh from its config.yaml.
 """
 
 from __future__ import annotations
@@ -45,29 +45,27 @@ def state_key() -> bytes:
     return key
 
 
-def signature_path(path: Path) -> Path:
-    return path.with_name(path.name + ".sig")
+MAGIC = b"ens3-signed-1\n"
+"""First bytes of a signed state file; the 32-byte signature follows, then the data."""
 
 
-def sign(data: bytes) -> str:
-    return hmac.new(state_key(), data, hashlib.sha256).hexdigest()
+def sign(data: bytes) -> bytes:
+    return hmac.new(state_key(), data, hashlib.sha256).digest()
 
 
 def write_signed(path: Path, data: bytes) -> None:
-    """``data`` to ``path`` and its signature to ``path.sig`` (the signature first: a kill
-    between the two leaves an old file with a new signature, refused, never trusted)."""
-    write_atomic(signature_path(path), sign(data) + "\n")
-    write_atomic(path, data)
+    """``data`` with its signature in front, in one atomic write: a kill leaves the old
+    signed file or the new one, never a file and a signature that disagree."""
+    write_atomic(path, MAGIC + sign(data) + data)
 
 
 def read_verified(path: Path) -> bytes:
-    """``path``'s bytes if its signature is this user's; InputError otherwise."""
-    data = path.read_bytes()
-    try:
-        recorded = signature_path(path).read_text().strip()
-    except OSError:
-        recorded = ""
-    if not hmac.compare_digest(recorded, sign(data)):
+    """The data of a signed state file if the signature is this user's; InputError
+    otherwise (before anything is unpickled)."""
+    content = path.read_bytes()
+    head = len(MAGIC)
+    recorded, data = content[head : head + 32], content[head + 32 :]
+    if not (content.startswith(MAGIC) and hmac.compare_digest(recorded, sign(data))):
         raise InputError(
             f"{path.name} is not signed with this user's ens3 key ({key_path()}), so it was "
             "not written by a run of this user here; ens3 reads no foreign run state (it "
