@@ -19,7 +19,6 @@ pybullet calls.
 
 from __future__ import annotations
 
-import math
 import os
 import typing
 from collections.abc import Callable, Mapping
@@ -331,7 +330,7 @@ class World:
             self._draw_noise()
         c = self.client
         loose = self.options.ground == "loose"  # grains move: rebuilt for every trial
-        if self.terrain is None or self.scenario != scenario or loose or not self._scene_sound():
+        if self.terrain is None or self.scenario != scenario or loose:
             p.resetSimulation(physicsClientId=c)
             self._setup_engine()
             self.shapes = ShapeCache(c)
@@ -377,17 +376,6 @@ class World:
         poses NaN, and a scene reused from there would spoil every later trial."""
         self.terrain = None
         self.scenario = None
-
-    def _scene_sound(self) -> bool:
-        """Every terrain body's pose finite (what a blow-up can leave behind)."""
-        assert self.terrain is not None
-        for body in self.terrain.bodies:
-            position, orientation = p.getBasePositionAndOrientation(
-                body, physicsClientId=self.client
-            )
-            if not all(math.isfinite(v) for v in (*position, *orientation)):
-                return False
-        return True
 
     def _configure_robot(self) -> None:
         c, robot, morph = self.client, self.robot, self.morph
