@@ -32,11 +32,8 @@ def evaluate_command(args: argparse.Namespace) -> int:
 
     from evo.netevaluator import evaluate_nets, format_table, resolve_scenarios
     from evo.tasks import check_fitness_terms
-    from nets.errors import InputError
     from sim.world_options import parse_world_options
 
-    if args.jobs < 1:
-        raise InputError(f"--jobs must be >= 1, got {args.jobs}")
     check_trial_options(args)
     nets, args.world = nets_and_world(args, args.nets)
     world_options = parse_world_options(args.world_option)

@@ -52,22 +52,13 @@ def prune_command(args: argparse.Namespace) -> int:
     from nets.errors import InputError
     from sim.world_options import parse_world_options
 
-    for flag, value, low in (
-        ("--jobs", args.jobs, 1),
-        ("--trials", args.trials, 1),
-        ("--steps", args.steps, 1),
-        ("--warmup", args.warmup, 0),
-        ("--evaluations", args.evaluations, 1),
-    ):
-        if value < low:
-            raise InputError(f"expected an integer >= {low}, got {value}", key=flag)
+    check_trial_options(args)  # jobs, trials, lengths, noise, seed
+    if args.evaluations < 1:
+        raise InputError(f"expected an integer >= 1, got {args.evaluations}", key="--evaluations")
     if not 0 <= args.tolerance <= 1:
         raise InputError(
             f"expected a number between 0 and 1, got {args.tolerance}", key="--tolerance"
         )
-    if args.noise < 0:
-        raise InputError(f"expected a number >= 0, got {args.noise}", key="--noise")
-    check_trial_options(args)
     net, args.world = net_and_world(args)
     check_world(args.world)
     scenarios = resolve_scenarios(args.world, args.scenarios)
