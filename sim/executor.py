@@ -99,6 +99,9 @@ class TrialResult:
     """forward_distance discounted for stepping faster than PACE: times
     ``min(1, (PACE / step_frequency)^2)``. Many quick twitches of the joints make distance
     too; this term pays only for distance made at a walking pace."""
+    alternation: float = 0.0
+    """Share of the time neighbouring legs are in opposite phases (:func:`sim.gait.alternation`;
+    0 for a single leg)."""
     gait: GaitReport | None = None
     """Per-leg stepping statistics and coordination indices of the counted steps."""
     stance: np.ndarray | None = None
@@ -124,6 +127,7 @@ class TrialResult:
             "joint_amplitude": self.joint_amplitude,
             "tc_amplitude": self.tc_amplitude,
             "paced_distance": self.paced_distance,
+            "alternation": self.alternation,
             "fallen": float(self.fallen),
             "stuck": float(self.stuck),
             "failed": float(self.failed),
@@ -306,6 +310,7 @@ def _gait_terms(
     result.stride_length = result.forward_distance / steps_per_leg if steps_per_leg else 0.0
     pace = min(1.0, (PACE / result.step_frequency) ** 2) if result.step_frequency > 0 else 1.0
     result.paced_distance = result.forward_distance * pace
+    result.alternation = result.gait.alternation or 0.0
     if len(angles):
         used = (angles.max(axis=0) - angles.min(axis=0)) / (world.joint_high - world.joint_low)
         result.joint_amplitude = float(np.mean(used))

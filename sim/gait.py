@@ -45,6 +45,8 @@ class GaitReport:
     """Phase differences, keyed 'A-B': where in B's cycle A touches down (0..1)."""
     tripod_index: float | None = None
     wave_index: float | None = None
+    alternation: float | None = None
+    """Share of the time neighbouring legs are in opposite phases (:func:`alternation`)."""
 
     def as_dict(self) -> dict:
         return {
@@ -53,6 +55,7 @@ class GaitReport:
             "phase": self.phase,
             "tripod_index": self.tripod_index,
             "wave_index": self.wave_index,
+            "alternation": self.alternation,
         }
 
 
@@ -124,7 +127,28 @@ def gait_of_stance(stance: np.ndarray, legs: Sequence[str], dt: float) -> GaitRe
         phase=phase,
         tripod_index=coordination_index(phase, TRIPOD),
         wave_index=coordination_index(phase, WAVE),
+        alternation=alternation(stance, legs),
     )
+
+
+def alternation(stance: np.ndarray, legs: Sequence[str]) -> float | None:
+    """Mean over neighbouring pairs (ipsilateral and contralateral) of the share of samples
+    in which exactly one of the two legs is in stance; None without such a pair.
+
+    1 when every neighbour swings while the other stands (the tripod at duty factor 0.5),
+    0 when neighbours step together or both stand all the time, about 0.5 for unrelated
+    legs at duty 0.5. Unlike the tripod index it is graded for irregular patterns too, so
+    evolution can climb it (``configs/hexapod_thesis.yaml``).
+    """
+    stance = np.asarray(stance, dtype=bool)
+    stance = stance[:, None] if stance.ndim == 1 else stance
+    column = {leg: k for k, leg in enumerate(legs)}
+    shares = [
+        float(np.mean(stance[:, column[a]] ^ stance[:, column[b]]))
+        for a, b in IPSILATERAL_PAIRS + CONTRALATERAL_PAIRS
+        if a in column and b in column and len(stance)
+    ]
+    return float(np.mean(shares)) if shares else None
 
 
 def step_frequency(stance: np.ndarray, dt: float) -> float:
