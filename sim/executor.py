@@ -9,7 +9,7 @@ comes from the ``seed`` given, so a trial's result depends on nothing else.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numba
@@ -231,23 +231,10 @@ def _loop(
     physics_steps: int,
     on_step,
 ) -> None:
-    steps, warmup = result.steps, result.warmup
-    lowest = world.terrain.lowest - BELOW_GROUND  # type: ignore[union-attr]
-    log = TrialLog(
-        steps,
-        world.n_motors,
-        world.n_motors,
-        len(world.legs),
-        max_velocity=MAX_JOINT_VELOCITY,
-        lowest=lowest,
-    )
-    log.start(world.body_position)
-    readings = np.zeros((steps * physics_steps, len(world.legs)))
-    world.log_readings(readings)
-    update, advance = world.update, world.step
-    keep = log.keeper(world.state, world.net_motors, world.foot_contacts)
+    recording = TrialRecording.start(world, result.steps, physics_steps)
+    update, advance, keep = world.update, world.step, recording.keep
     logged = 0
-    for t in range(steps):
+    for t in range(result.steps):
         motors = update(compiled)  # sense -> net step -> act, one compiled call and a servo call
         if not _finite(motors):  # a NaN target would blow the physics up: the net failed
             result.failed = True
@@ -256,7 +243,7 @@ def _loop(
         advance(physics_steps)
         if not keep(t):  # a blown-up step is not kept
             result.failed = True
-            result.failure = _failure(world, lowest)
+            result.failure = recording.failure(world)
             break
         logged = t + 1
         if trace is not None:
@@ -264,27 +251,77 @@ def _loop(
         if on_step is not None:
             on_step(world, t)
     result.steps_run = t + 1
-    counted = max(1, result.steps_run - warmup)
-    sums = log.sums(warmup, logged, world.standing_height)
-    result.energy = sums.energy
-    _finish(
-        world,
-        result,
-        sums.start_x,
-        counted,
-        sums.angle_sum,
-        sums.angle_sq,
-        sums.contact_steps,
-        sums.jerk_sum,
-        sums.height_sum,
-    )
-    result.support = sums.support_sum / counted
-    result.carried_distance = sums.carried
     world.log_readings(None)
-    _gait_terms(world, result, log.angles[min(warmup, logged) : logged], readings, physics_steps)
+    recording.measure(world, result, logged)
     if trace is not None:
-        trace.fine_readings = readings[: logged * physics_steps]
+        trace.fine_readings = recording.readings[: logged * physics_steps]
         trace.fine_dt = world.options.time_step
+
+
+@dataclass
+class TrialRecording:
+    """What a trial keeps of its steps (the :class:`TrialLog` rows, the foot readings of
+    every physics step) and the fitness terms measured from them: the executor's loop
+    and a step-by-step driver (the Gymnasium environment) share it."""
+
+    log: TrialLog
+    readings: np.ndarray
+    """Foot readings after every physics step (physics steps x legs)."""
+    keep: Callable[[int], bool]
+    """``keep(t)``: log net step ``t`` from the world's state; False if the physics blew up."""
+    lowest: float
+    """Height (ul) at or below which a foot or the body has fallen through the ground."""
+    physics_steps: int
+
+    @classmethod
+    def start(cls, world: World, steps: int, physics_steps: int) -> TrialRecording:
+        """Rows for ``steps`` net steps of a freshly reset world; its foot readings logged."""
+        lowest = world.terrain.lowest - BELOW_GROUND  # type: ignore[union-attr]
+        log = TrialLog(
+            steps,
+            world.n_motors,
+            world.n_motors,
+            len(world.legs),
+            max_velocity=MAX_JOINT_VELOCITY,
+            lowest=lowest,
+        )
+        log.start(world.body_position)
+        readings = np.zeros((steps * physics_steps, len(world.legs)))
+        world.log_readings(readings)
+        keep = log.keeper(world.state, world.net_motors, world.foot_contacts)
+        return cls(log, readings, keep, lowest, physics_steps)
+
+    def measure(self, world: World, result: TrialResult, logged: int) -> None:
+        """Every fitness term of ``result`` from the first ``logged`` steps (its
+        ``steps_run`` set); may be called again after more steps."""
+        counted = max(1, result.steps_run - result.warmup)
+        sums = self.log.sums(result.warmup, logged, world.standing_height)
+        result.energy = sums.energy
+        _finish(
+            world,
+            result,
+            sums.start_x,
+            counted,
+            sums.angle_sum,
+            sums.angle_sq,
+            sums.contact_steps,
+            sums.jerk_sum,
+            sums.height_sum,
+        )
+        result.support = sums.support_sum / counted
+        result.carried_distance = sums.carried
+        angles = self.log.angles[min(result.warmup, logged) : logged]
+        _gait_terms(world, result, angles, self.readings, self.physics_steps)
+
+    def failure(self, world: World) -> str:
+        """Why a step was not kept: non-finite state, runaway joints or a fall through."""
+        if not np.all(np.isfinite(world.joint_velocities)) or not np.all(
+            np.isfinite(world.body_position)
+        ):
+            return "the physics went non-finite (NaN)"
+        if np.abs(world.joint_velocities).max() >= MAX_JOINT_VELOCITY:
+            return f"joint velocity beyond {MAX_JOINT_VELOCITY:g} rad/s"
+        return "robot fell through the ground"
 
 
 def _gait_terms(
@@ -324,16 +361,6 @@ def _finite(values: np.ndarray) -> bool:
         if value != value:
             return False
     return True
-
-
-def _failure(world: World, lowest: float) -> str:
-    if not np.all(np.isfinite(world.joint_velocities)) or not np.all(
-        np.isfinite(world.body_position)
-    ):
-        return "the physics went non-finite (NaN)"
-    if np.abs(world.joint_velocities).max() >= MAX_JOINT_VELOCITY:
-        return f"joint velocity beyond {MAX_JOINT_VELOCITY:g} rad/s"
-    return "robot fell through the ground"
 
 
 def _finish(
