@@ -38,6 +38,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     replay.add_argument("--trace", metavar="CSV", help="write the per-step trace here")
     replay.add_argument("--gif", metavar="GIF", help="render frames headless into a GIF")
+    replay.add_argument(
+        "--video", metavar="FILE", help="render frames headless into an MP4 or a GIF (by suffix)"
+    )
+    replay.add_argument(
+        "--size", metavar="WxH", help="frame size of --video and --gif (default 480x360)"
+    )
+    replay.add_argument(
+        "--camera",
+        help="camera of --video and --gif: follow (three-quarter, default), side or top",
+    )
     replay.add_argument("--gui", action="store_true", help="show the pybullet window")
     replay.add_argument("--json", action="store_true", help="print one JSON object")
     replay.add_argument("--gait", metavar="PNG", help="write a footfall diagram here")
@@ -46,10 +56,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
-    from analysis._figure import check_gif_path, figure_format, save_gif
+    from analysis._figure import check_gif_path, figure_format
     from scenarios import load_scenario
     from sim.executor import run_trial
-    from sim.render import GifRecorder
+    from sim.render import frame_every
     from sim.world import has_display, make_world, parse_world_name
     from sim.world_options import parse_world_options
 
@@ -67,9 +77,11 @@ def cmd_replay(args: argparse.Namespace) -> int:
             figure_format(figure)
     if args.gif:
         check_gif_path(args.gif)
+    recorder = _recorder(args)
     scenario = load_scenario(args.scenario)
     world = make_world(world_name, gui=args.gui, **parse_world_options(args.world_option))
-    recorder = GifRecorder() if args.gif else None
+    if recorder is not None:
+        recorder.every = frame_every(world)
     on_step = recorder
     if args.gui:
         on_step = _realtime(world, recorder)
@@ -92,17 +104,38 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
         plot_traces(result.trace, path=args.plot, title=f"{args.net} on {args.scenario}")
     if recorder is not None:
-        save_gif(recorder.frames, args.gif, result.net_dt * recorder.every)
+        from analysis.video import save_video
+
+        for path in filter(None, (args.gif, args.video)):
+            save_video(recorder.frames, path, 1.0 / (result.net_dt * recorder.every))
     world.close()
     if args.json:
         print(json.dumps(result.as_dict()))
         return 0
     _print_result(result, args)
     _print_gait(gait)
-    for path in (args.trace, args.gif, args.gait, args.plot):
+    for path in (args.trace, args.gif, args.video, args.gait, args.plot):
         if path:
             print(f"wrote {path}")
     return 0
+
+
+def _recorder(args: argparse.Namespace):
+    """The frame recorder --video and --gif ask for, its size and camera checked; None
+    without either (then --size and --camera are refused: they would do nothing)."""
+    from analysis.video import check_video_path
+    from sim.render import FrameRecorder, check_camera, parse_size
+
+    if not (args.video or args.gif):
+        for flag, value in (("--size", args.size), ("--camera", args.camera)):
+            if value is not None:
+                raise InputError(f"{flag} sets the frames of --video or --gif; give one", key=flag)
+        return None
+    width, height = parse_size(args.size or "480x360")
+    camera = check_camera(args.camera or "follow")
+    if args.video:
+        check_video_path(args.video, (width, height))
+    return FrameRecorder(width=width, height=height, camera=camera)
 
 
 def _gait(result, footfall_png: str | None):
