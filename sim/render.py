@@ -8,6 +8,7 @@ thesis hexapod and the larger AMOS body all fill the picture without being cut o
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -75,6 +76,8 @@ class FrameRecorder:
     """Net steps per frame."""
     camera: str = "follow"
     frames: list[np.ndarray] = field(default_factory=list)
+    sink: Callable[[np.ndarray], None] | None = None
+    """Where each frame goes (a video file's append); None: into ``frames``."""
     radius: float | None = None
     """Radius of the sphere that must fit the picture (ul); None: measured on the first
     frame from the robot's bounding box."""
@@ -89,7 +92,7 @@ class FrameRecorder:
 
     def __call__(self, world, t: int) -> None:
         if t % self.every == 0:
-            self.frames.append(self.frame(world))
+            (self.sink or self.frames.append)(self.frame(world))
 
     def frame(self, world) -> np.ndarray:
         """The world as the camera sees it now, RGB (height x width x 3, uint8)."""

@@ -3,6 +3,7 @@ whole robot of every body, one clear error for bad input."""
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -33,6 +34,14 @@ def test_video_is_a_readable_file_with_a_frame_per_net_step_at_the_size_asked(
     assert frames.shape[0] == 12  # rail:hind nets run at 10 Hz: a frame per net step
     assert frames.shape[1:3] == (120, 160)
     assert frames[0].std() > 10  # a picture, not a blank frame
+    assert list(tmp_path.iterdir()) == [video]  # no partial file left behind
+    assert video.stat().st_mode & 0o777 == 0o666 & ~current_umask()
+
+
+def current_umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def robot_pixels(frame: np.ndarray) -> np.ndarray:

@@ -59,7 +59,6 @@ def cmd_replay(args: argparse.Namespace) -> int:
     from analysis._figure import check_gif_path, figure_format
     from scenarios import load_scenario
     from sim.executor import run_trial
-    from sim.render import frame_every
     from sim.world import has_display, make_world, parse_world_name
     from sim.world_options import parse_world_options
 
@@ -80,22 +79,26 @@ def cmd_replay(args: argparse.Namespace) -> int:
     recorder = _recorder(args)
     scenario = load_scenario(args.scenario)
     world = make_world(world_name, gui=args.gui, **parse_world_options(args.world_option))
-    if recorder is not None:
-        recorder.every = frame_every(world)
+    videos = _open_videos(args, recorder, world)
     on_step = recorder
     if args.gui:
         on_step = _realtime(world, recorder)
-    result = run_trial(
-        net,
-        world,
-        scenario,
-        args.steps + args.warmup,
-        args.seed,
-        warmup=args.warmup,
-        noise=args.noise,
-        record=True,
-        on_step=on_step,
-    )
+    try:
+        result = run_trial(
+            net,
+            world,
+            scenario,
+            args.steps + args.warmup,
+            args.seed,
+            warmup=args.warmup,
+            noise=args.noise,
+            record=True,
+            on_step=on_step,
+        )
+    except BaseException:
+        for video in videos:
+            video.abort()
+        raise
     gait = _gait(result, args.gait)
     if args.trace:
         result.trace.write_csv(args.trace)
@@ -103,11 +106,8 @@ def cmd_replay(args: argparse.Namespace) -> int:
         from analysis.drawing import plot_traces
 
         plot_traces(result.trace, path=args.plot, title=f"{args.net} on {args.scenario}")
-    if recorder is not None:
-        from analysis.video import save_video
-
-        for path in filter(None, (args.gif, args.video)):
-            save_video(recorder.frames, path, 1.0 / (result.net_dt * recorder.every))
+    for video in videos:
+        video.close()
     world.close()
     if args.json:
         print(json.dumps(result.as_dict()))
@@ -136,6 +136,22 @@ def _recorder(args: argparse.Namespace):
     if args.video:
         check_video_path(args.video, (width, height))
     return FrameRecorder(width=width, height=height, camera=camera)
+
+
+def _open_videos(args: argparse.Namespace, recorder, world) -> list:
+    """The files of --gif and --video, open for the recorder's frames (one every
+    :func:`sim.render.frame_every` net steps of ``world``)."""
+    if recorder is None:
+        return []
+    from analysis.video import VideoFile
+    from sim.render import frame_every
+
+    recorder.every = frame_every(world)
+    fps = 1.0 / (world.options.time_step * world.physics_steps_per_net_step * recorder.every)
+    size = (recorder.width, recorder.height)
+    videos = [VideoFile(path, size, fps) for path in (args.gif, args.video) if path]
+    recorder.sink = lambda frame: [video.append(frame) for video in videos]
+    return videos
 
 
 def _gait(result, footfall_png: str | None):
