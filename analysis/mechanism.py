@@ -340,9 +340,9 @@ def analyse_mechanism(
             sensors=(),
             settings=settings,
         )
-    from sim.world import parse_world_name
+    from sim.world import pybullet_world
 
-    parse_world_name(world.partition("+")[0])
+    pybullet_world(world)
     trials = [
         Trial(
             world=world, scenario=scenario, steps=steps, seed=seed + r, warmup=warmup, noise=noise

@@ -20,7 +20,6 @@ from pathlib import Path
 
 from evo.config import RunConfig
 from evo.seed_refs import resolve_refs
-from evo.tasks import interface_of
 from evo.variation import SynapseRule
 from nets import Net, resolve_net
 from nets.connector import (
@@ -33,6 +32,7 @@ from nets.connector import (
 from nets.errors import InputError
 from nets.interface import HEXAPOD_LEGS, hexapod_motors, hexapod_sensors
 from nets.resolve import SEED_PREFIX
+from nets.worlds import interface_for
 
 LEG_POPULATIONS = ("fore", "middle", "hind")
 POPULATIONS = (*LEG_POPULATIONS, "coupling")
@@ -78,7 +78,7 @@ def resolve_populations(config: RunConfig, *, file: str | Path) -> dict[str, lis
 
 def check_hexapod_world(config: RunConfig, *, file: str | Path) -> None:
     """The world must take hexapod nets (what the connector assembles)."""
-    sensors, motors = interface_of(config.world)
+    sensors, motors = interface_for(config.world)
     if (sensors, motors) != (hexapod_sensors(), hexapod_motors()):
         raise InputError(
             f"a co-evolution assembles hexapod nets; world {config.world!r} does not take "

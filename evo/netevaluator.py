@@ -22,13 +22,13 @@ from evo.streams import Stream
 from evo.tasks import (
     check_fitness_terms,
     check_world,
-    interface_of,
     option_items,
     scenario_names,
     task_terms,
 )
 from nets import Net
 from nets.errors import InputError
+from nets.worlds import interface_for
 from nets.yamlio import suggest
 
 EVALUATION_STREAM = Stream.EVALUATION
@@ -79,7 +79,7 @@ class Evaluation:
 
 
 def check_nets_for_world(nets: Mapping[str, Net], world: str) -> None:
-    sensors, motors = interface_of(world)
+    sensors, motors = interface_for(world)
     for name, net in nets.items():
         if (len(net.inputs), len(net.outputs)) != (len(sensors), len(motors)):
             raise InputError(

@@ -6,18 +6,18 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from evo.config import SeedRef
-from evo.tasks import KINEMATIC_WORLDS, interface_of, interface_world
 from nets import Net, resolve_net
 from nets.edit import set_protected
 from nets.errors import InputError
 from nets.resolve import SEED_PREFIX
 from nets.seeds import seed_spec
+from nets.worlds import interface_for, seed_world
 
 
 def resolve_refs(refs: Sequence[SeedRef], *, world: str, key: str, file: str | Path) -> list[Net]:
     """Build or load the nets ``refs`` name (a seed's ``world`` parameter defaults to
     ``world``) and check each has ``world``'s sensors and motors; errors name ``key[i]``."""
-    sensors, motors = interface_of(world)
+    sensors, motors = interface_for(world)
     nets = []
     for index, ref in enumerate(refs):
         where = f"{key}[{index}]"
@@ -26,9 +26,7 @@ def resolve_refs(refs: Sequence[SeedRef], *, world: str, key: str, file: str | P
             if ref.net.startswith(SEED_PREFIX):
                 spec = seed_spec(ref.net[len(SEED_PREFIX) :])
                 if "world" in spec.defaults and "world" not in params:
-                    params["world"] = (
-                        world if world not in KINEMATIC_WORLDS else interface_world(world)
-                    )
+                    params["world"] = seed_world(world)
             elif not Path(ref.net).exists():
                 raise InputError(f"net file {ref.net} not found; expected a net file or seed:NAME")
             net = resolve_net(ref.net, params)

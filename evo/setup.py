@@ -16,13 +16,13 @@ from evo.config import RunConfig
 from evo.configfile import load_config
 from evo.seed_refs import resolve_refs
 from evo.tasks import (
-    KINEMATIC_WORLDS,
     check_fitness_terms,
     check_world,
     scenario_names,
 )
 from nets import Net
 from nets.errors import InputError
+from nets.worlds import world_spec
 from nets.yamlio import suggest
 
 
@@ -57,7 +57,7 @@ def check_semantics(config: RunConfig, *, file: str | Path) -> None:
         check_world(config.world)
     except InputError as err:
         raise InputError(err.message, file=file, key="world") from None
-    if config.world_options and config.world in KINEMATIC_WORLDS:
+    if config.world_options and not world_spec(config.world).physics:
         raise InputError(
             f"world {config.world!r} has no physics, so no world options; remove "
             "'world_options' or choose a pybullet world",

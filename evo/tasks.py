@@ -16,7 +16,7 @@ Workers build a task once (per process and thread) with :func:`task_for` and reu
 from __future__ import annotations
 
 import threading
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol
@@ -25,12 +25,9 @@ import numpy as np
 
 from nets import Net, compile_net
 from nets.errors import InputError
-from nets.interface import LEG_MOTORS, LEG_SENSORS, interface_for
+from nets.interface import LEG_MOTORS, LEG_SENSORS
+from nets.worlds import world_spec
 from nets.yamlio import suggest
-
-NO_PHYSICS = "none"
-NO_PHYSICS_HEXAPOD = "none:hexapod"
-KINEMATIC_WORLDS = (NO_PHYSICS, NO_PHYSICS_HEXAPOD)
 
 
 class Task(Protocol):
@@ -230,21 +227,62 @@ def sim_terms() -> tuple[str, ...]:
     return tuple(empty.fitness_terms)
 
 
-# ---- lookup and validation (main process, no world is built) ----------------------------
-def check_world(world: str) -> None:
-    """InputError unless ``world`` names a known world ('none' or a :mod:`sim` world)."""
-    if world in KINEMATIC_WORLDS:
-        return
-    from sim.world import parse_world_name
+# ---- the kinds of world (main process, no world is built) ----------------------------
+@dataclass(frozen=True, kw_only=True)
+class TaskKind:
+    """How the worlds of one registry kind (``nets.worlds``) run trials and are scored."""
 
-    parse_world_name(world)
+    build: Callable[[str, Mapping[str, Any]], Task]
+    """The task of a world (its name as given, options after '+' included) with its world
+    options, built once per worker."""
+    terms: Callable[[], tuple[str, ...]]
+    """Names of the fitness terms a trial returns."""
+    default_weights: Mapping[str, float]
+    """Fitness weights used when the config's ``fitness`` mapping is empty."""
+    scenarios: Callable[[], tuple[str, ...]]
+    """The scenarios a world of this kind offers."""
+
+
+def _list_scenarios() -> tuple[str, ...]:
+    from scenarios import list_scenarios
+
+    return tuple(list_scenarios())
+
+
+PYBULLET = TaskKind(
+    build=SimTask,
+    terms=sim_terms,
+    default_weights={"forward_distance": 1.0},
+    scenarios=_list_scenarios,
+)
+TASK_KINDS: dict[str, TaskKind] = {
+    "rail": PYBULLET,
+    "hexapod": PYBULLET,
+    "none": TaskKind(
+        build=lambda world, options: KinematicTask(**world_spec(world).settings),
+        terms=lambda: KinematicTask.terms,
+        default_weights=KinematicTask.default_weights,
+        scenarios=lambda: tuple(KINEMATIC_GROUND),
+    ),
+}
+"""The trial of each world kind of the registry: a world is one registry entry, its kind
+one row here (the pybullet kinds build through ``sim.world.BUILDERS``)."""
+
+
+def task_kind(world: str) -> TaskKind:
+    """The kind of a registered world (an InputError listing the worlds if unknown)."""
+    return TASK_KINDS[world_spec(world).kind]
+
+
+def check_world(world: str) -> None:
+    """InputError unless ``world`` names a registered world."""
+    task_kind(world)
 
 
 def task_terms(world: str) -> tuple[tuple[str, ...], Mapping[str, float]]:
     """(term names, default weights) of a world's task, without building the world."""
-    if world in KINEMATIC_WORLDS:
-        return KinematicTask.terms, KinematicTask.default_weights
-    return sim_terms(), {"forward_distance": 1.0}
+    kind = task_kind(world)
+    return kind.terms(), kind.default_weights
 
 
 def weights_of(config: Any) -> dict[str, float]:
@@ -270,25 +308,7 @@ def check_fitness_terms(
 
 def scenario_names(world: str) -> tuple[str, ...]:
     """The scenarios a world offers."""
-    if world in KINEMATIC_WORLDS:
-        return tuple(KINEMATIC_GROUND)
-    from scenarios import list_scenarios
-
-    return tuple(list_scenarios())
-
-
-def interface_of(world: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
-    """(sensor labels, motor labels) a net for this world must have."""
-    return interface_for(interface_world(world))
-
-
-def interface_world(world: str) -> str:
-    """The world whose sensor and motor layout a net for ``world`` has ('none' -> 'rail')."""
-    if world == NO_PHYSICS:
-        return "rail"
-    if world == NO_PHYSICS_HEXAPOD:
-        return "hexapod"
-    return world  # interface_for knows 'rail:LEG', 'hexapod' and morphologies like 'hexapod:amos'
+    return task_kind(world).scenarios()
 
 
 _local = threading.local()
@@ -302,12 +322,7 @@ def task_for(world: str, options: tuple[tuple[str, Any], ...] = ()) -> Task:
         cache = _local.tasks = {}
     key = (world, options)
     if key not in cache:
-        if world == NO_PHYSICS:
-            cache[key] = KinematicTask(legs=1, support=1)
-        elif world == NO_PHYSICS_HEXAPOD:
-            cache[key] = KinematicTask(legs=6, support=3)
-        else:
-            cache[key] = SimTask(world, dict(options))
+        cache[key] = task_kind(world).build(world, dict(options))
     return cache[key]
 
 

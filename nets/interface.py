@@ -1,5 +1,8 @@
 """Sensor and motor layouts of the worlds, shared by seed nets, the connector and sim.
 
+Which world has which layout is :mod:`nets.worlds`' business (the world registry); this
+module only defines the labels and the layouts (:class:`Interface`, :data:`LAYOUTS`).
+
 A net's input neurons (in id order) receive the world's sensor vector, its output
 neurons (in id order) drive the world's motor vector. Joint names follow the insect
 convention used by AMOS: TC (thorax-coxa; the thesis' Cx-Tr, forward - / backward +),
@@ -8,6 +11,8 @@ Fe-Ti, inside - / outside +).
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 JOINTS = ("TC", "CTr", "FTi")
 LEG_SENSORS = ("TC-angle", "CTr-angle", "FTi-angle", "foot")
@@ -35,12 +40,12 @@ def leg_labels(leg: str | None, names: tuple[str, ...]) -> tuple[str, ...]:
 
 def hexapod_sensors() -> tuple[str, ...]:
     """24 sensors: for each leg R1..L3 its three angles and its foot, leg after leg."""
-    return tuple(label for leg in HEXAPOD_LEGS for label in leg_labels(leg, LEG_SENSORS))
+    return LAYOUTS["thesis"].sensors
 
 
 def hexapod_motors() -> tuple[str, ...]:
     """18 motors: for each leg R1..L3 its TC, CTr and FTi motor, leg after leg."""
-    return tuple(label for leg in HEXAPOD_LEGS for label in leg_labels(leg, LEG_MOTORS))
+    return LAYOUTS["thesis"].motors
 
 
 AMOS_MOTORS = (
@@ -66,24 +71,62 @@ def amos_sensors() -> tuple[str, ...]:
     return tuple(f"{m}-angle" for m in AMOS_MOTORS) + tuple(f"{leg}.foot" for leg in HEXAPOD_LEGS)
 
 
-def amos_motors() -> tuple[str, ...]:
-    return AMOS_MOTORS
+@dataclass(frozen=True, kw_only=True)
+class Interface:
+    """A world's sensor and motor layout: the labels a net's inputs and outputs carry, and
+    which joint each motor drives and each angle sensor reads (what ``sim`` builds from)."""
+
+    name: str
+    """The layout's name: 'leg' (one rail leg), 'thesis' (leg after leg) or 'amos'."""
+    sensors: tuple[str, ...]
+    motors: tuple[str, ...]
+    joints: tuple[tuple[int, int] | None, ...]
+    """Per motor, (leg index, joint index in JOINTS), or None for the backbone joint."""
+    readings: tuple[int, ...]
+    """Index in ``sensors`` of every motor's joint angle (motor order), then of every
+    leg's foot reading (leg order)."""
 
 
-AMOS_MORPHOLOGIES = ("amos",)
-"""Shipped morphologies that use the AMOS layout (their YAML says ``interface: amos``)."""
+def legwise_interface(name: str, legs: tuple[str | None, ...]) -> Interface:
+    """Leg after leg, each with its three angles and its foot, then its three motors
+    (``legs == (None,)``: one leg, unprefixed labels)."""
+    n = len(LEG_SENSORS)
+    return Interface(
+        name=name,
+        sensors=tuple(label for leg in legs for label in leg_labels(leg, LEG_SENSORS)),
+        motors=tuple(label for leg in legs for label in leg_labels(leg, LEG_MOTORS)),
+        joints=tuple((k, j) for k in range(len(legs)) for j in range(len(JOINTS))),
+        readings=tuple(
+            [n * k + j for k in range(len(legs)) for j in range(len(JOINTS))]
+            + [n * k + n - 1 for k in range(len(legs))]
+        ),
+    )
 
 
-def interface_for(world: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
-    """(sensor labels, motor labels) for a world name such as 'rail:hind', 'hexapod' or
-    'hexapod:amos' (options after '+', e.g. 'hexapod:amos+vaam', do not change them)."""
-    kind, _, arg = world.split("+", 1)[0].partition(":")
-    if kind == "rail":
-        return LEG_SENSORS, LEG_MOTORS
-    if kind == "hexapod":
-        if arg in AMOS_MORPHOLOGIES:
-            return amos_sensors(), amos_motors()
-        return hexapod_sensors(), hexapod_motors()
-    from nets.errors import InputError
+def amos_interface() -> Interface:
+    """AMOS II order: every joint angle in motor order, then the feet R1..L3."""
+    joints = []
+    for motor in AMOS_MOTORS:
+        leg_joint = amos_joint(motor)
+        joints.append(
+            None
+            if leg_joint is None
+            else (HEXAPOD_LEGS.index(leg_joint[0]), JOINTS.index(leg_joint[1]))
+        )
+    sensors = amos_sensors()
+    return Interface(
+        name="amos",
+        sensors=sensors,
+        motors=AMOS_MOTORS,
+        joints=tuple(joints),
+        readings=tuple(range(len(sensors))),
+    )
 
-    raise InputError(f"unknown world {world!r}; expected 'rail:fore|middle|hind' or 'hexapod'")
+
+LEG_INTERFACE = legwise_interface("leg", (None,))
+"""One leg on the rail (and the physics-free leg): 4 sensors, 3 motors."""
+LAYOUTS: dict[str, Interface] = {
+    "thesis": legwise_interface("thesis", HEXAPOD_LEGS),
+    "amos": amos_interface(),
+}
+"""The hexapod layouts a morphology file can name with its ``interface`` key."""

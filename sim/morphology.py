@@ -14,10 +14,10 @@ from typing import Any
 
 from nets.errors import InputError
 from nets.files import library_names, library_path
-from nets.interface import JOINTS, LEG_TYPES
+from nets.interface import JOINTS, LAYOUTS, LEG_TYPES
+from nets.worlds import MORPHOLOGY_DIR
 from nets.yamlio import line_of, load_yaml, suggest
 
-MORPHOLOGY_DIR = Path(__file__).with_name("morphologies")
 SEGMENTS = ("trochanter", "femur", "tibia")
 
 
@@ -105,8 +105,8 @@ class Morphology:
     """Seconds per net step (the thesis robot: 10 Hz). The executor runs
     ``control_period / time_step`` physics steps per net step unless told otherwise."""
     interface: str = "thesis"
-    """Sensor and motor layout: 'thesis' (leg after leg) or 'amos' (AMOS joint order,
-    see :mod:`nets.interface`)."""
+    """Sensor and motor layout of its hexapod, a key of ``nets.interface.LAYOUTS``: 'thesis'
+    (leg after leg) or 'amos' (AMOS joint order)."""
     source: str = ""
 
     @property
@@ -199,7 +199,7 @@ _TOP_KEYS = (
     "interface",
     "control_period",
 )
-INTERFACES = ("thesis", "amos")
+INTERFACES = tuple(LAYOUTS)
 
 
 def parse_morphology(data: Any, file: Path) -> Morphology:

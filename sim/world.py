@@ -30,18 +30,8 @@ import numpy as np
 
 from nets import CompiledNet
 from nets.errors import InputError
-from nets.interface import (
-    AMOS_MOTORS,
-    HEXAPOD_LEG_TYPE,
-    HEXAPOD_LEGS,
-    JOINTS,
-    LEG_MOTORS,
-    LEG_SENSORS,
-    LEG_TYPES,
-    amos_joint,
-    amos_sensors,
-    leg_labels,
-)
+from nets.interface import HEXAPOD_LEG_TYPE, HEXAPOD_LEGS, JOINTS, LAYOUTS, LEG_INTERFACE, Interface
+from nets.worlds import WorldSpec, split_world_name, world_names, world_spec
 from nets.yamlio import suggest
 from scenarios.model import FLAT, ResolvedScenario, Scenario
 from sim._pybullet import pybullet as p
@@ -143,9 +133,15 @@ class World:
     """Whether the first two joint states are the body's x and z (the rail)."""
 
     def __init__(
-        self, name: str, morph: Morphology, legs: tuple[LegSpec, ...], options: WorldOptions
+        self,
+        name: str,
+        morph: Morphology,
+        legs: tuple[LegSpec, ...],
+        options: WorldOptions,
+        interface: Interface,
     ) -> None:
         self.name = name
+        self.interface = interface
         self.morph = morph
         self.legs = legs
         self.options = options
@@ -163,20 +159,8 @@ class World:
         self.feet_sensors = FootSensors(self.client, morph, len(legs))
         # The motors in motor order: (leg index, joint index), or None for the backbone.
         # Joint state arrays (angles, velocities, torques) follow the same order.
-        self.amos = morph.interface == "amos"
-        if self.amos:
-            index = {spec.label: k for k, spec in enumerate(legs)}
-            self.joint_slots: list[tuple[int, int] | None] = []
-            for motor in AMOS_MOTORS:
-                leg_joint = amos_joint(motor)
-                self.joint_slots.append(
-                    None if leg_joint is None else (index[leg_joint[0]], JOINTS.index(leg_joint[1]))
-                )
-            self.sensor_labels, self.motor_labels = amos_sensors(), AMOS_MOTORS
-        else:
-            self.joint_slots = [(k, j) for k in range(len(legs)) for j in range(3)]
-            self.sensor_labels = self._labels(LEG_SENSORS)
-            self.motor_labels = self._labels(LEG_MOTORS)
+        self.joint_slots: list[tuple[int, int] | None] = list(interface.joints)
+        self.sensor_labels, self.motor_labels = interface.sensors, interface.motors
         n_joints = len(self.joint_slots)
         # Motor value -1 -> ranges[0], +1 -> ranges[1] (a pair may be reversed).
         self._ends = np.array([self._range(slot) for slot in self.joint_slots])
@@ -238,7 +222,7 @@ class World:
         self.physics_steps_per_net_step = max(1, round(morph.control_period / options.time_step))
         self.vaam: VaamLayer | None = None
         if options.vaam:
-            if not self.amos:
+            if interface.name != "amos":
                 raise InputError(
                     f"the VAAM layer needs an AMOS-interface world (hexapod:amos), not {name}",
                     key="vaam",
@@ -261,18 +245,9 @@ class World:
         return self.morph.legs[self.legs[leg].leg_type].ranges[JOINTS[joint]]
 
     def _sensor_slots(self) -> np.ndarray:
-        """Index in the sensor vector of every joint's angle, then of every foot's reading:
-        in AMOS order every angle then every foot, else per leg three angles then the foot."""
-        n_joints, n_legs = len(self.joint_slots), len(self.legs)
-        if self.amos:
-            return np.arange(n_joints + n_legs)
-        angles = [4 * (j // 3) + j % 3 for j in range(n_joints)]
-        return np.array(angles + [4 * k + 3 for k in range(n_legs)])
-
-    def _labels(self, names: tuple[str, ...]) -> tuple[str, ...]:
-        if len(self.legs) == 1:
-            return names
-        return tuple(label for spec in self.legs for label in leg_labels(spec.label, names))
+        """Index in the sensor vector of every joint's angle, then of every foot's reading
+        (the interface's ``readings``)."""
+        return np.array(self.interface.readings)
 
     def _setup_engine(self) -> None:
         c = self.client
@@ -675,7 +650,7 @@ class RailWorld(World):
 
     def __init__(self, leg_type: str, morph: Morphology, options: WorldOptions) -> None:
         spec = LegSpec(label="leg", leg_type=leg_type, right=True)
-        super().__init__(f"rail:{leg_type}", morph, (spec,), options)
+        super().__init__(f"rail:{leg_type}", morph, (spec,), options, LEG_INTERFACE)
         self.leg_type = leg_type
         self.load = rail_load(morph) if options.rail_load is None else options.rail_load
         self.stop_height = self._standing_height() + options.rail_clearance
@@ -726,7 +701,8 @@ class RailWorld(World):
 
 
 class HexapodWorld(World):
-    """Six legs on a free body, R1..R3 then L1..L3; the left side mirrors the right."""
+    """Six legs on a free body, R1..R3 then L1..L3; the left side mirrors the right. The
+    sensor and motor layout is the one the morphology's ``interface`` key names."""
 
     kind = "hexapod"
 
@@ -735,7 +711,7 @@ class HexapodWorld(World):
             LegSpec(label=leg, leg_type=HEXAPOD_LEG_TYPE[leg], right=leg.startswith("R"))
             for leg in HEXAPOD_LEGS
         )
-        super().__init__(name, morph, legs, options)
+        super().__init__(name, morph, legs, options, LAYOUTS[morph.interface])
         self.start_height = self._standing_height() + 0.001
 
     def _base_position(self) -> tuple[float, float, float]:
@@ -749,27 +725,6 @@ class HexapodWorld(World):
         robot = self.robot
         assert robot is not None
         return partial(p.getBasePositionAndOrientation, robot.body_id, physicsClientId=self.client)
-
-
-def parse_world_name(name: str) -> tuple[str, str]:
-    """('rail', leg type) or ('hexapod', morphology) from 'rail:hind', 'hexapod[:NAME]'."""
-    kind, _, arg = str(name).partition(":")
-    if kind == "rail":
-        if arg not in LEG_TYPES:
-            raise InputError(
-                f"unknown rail leg {arg!r}{suggest(arg, LEG_TYPES)}; "
-                "expected rail:fore, rail:middle or rail:hind",
-                key="world",
-            )
-        return kind, arg
-    if kind == "hexapod":
-        return kind, arg or "thesis"
-    choices = ["rail:fore", "rail:middle", "rail:hind", "hexapod"]
-    raise InputError(
-        f"unknown world {name!r}{suggest(str(name), choices)}; "
-        "expected rail:fore|middle|hind or hexapod[:MORPHOLOGY]",
-        key="world",
-    )
 
 
 def check_world_options(options: Mapping[str, Any], *, gui: bool = False) -> dict[str, Any]:
@@ -811,31 +766,54 @@ def check_world_options(options: Mapping[str, Any], *, gui: bool = False) -> dic
 
 
 def make_world(name: str, *, morphology: str | None = None, **options) -> World:
-    """Build a world by name: ``rail:fore|middle|hind``, ``hexapod`` or ``hexapod:MORPH``,
-    optionally with ``+vaam`` (the option ``vaam=True``).
+    """Build a registered pybullet world by name (``nets.worlds``: ``rail:hind``,
+    ``hexapod:amos``), optionally with ``+vaam`` (the option ``vaam=True``); ``morphology``
+    replaces the world's own.
 
     Keyword options are :class:`WorldOptions` fields; an unknown one is an InputError.
     """
     options = check_world_options(options, gui=True)
-    name, _, suffix = str(name).partition("+")
-    for flag in filter(None, suffix.split("+")):
-        if flag != "vaam":
-            raise InputError(
-                f"unknown world suffix +{flag}{suggest(flag, ['vaam'])}; expected +vaam",
-                key="world",
-            )
-        options["vaam"] = True
+    spec = pybullet_world(name)
+    for flag in split_world_name(name)[1]:
+        options[flag] = True
     world_options = replace(WorldOptions(), **options)
     if world_options.gui and not has_display():
         raise InputError(
             "--gui needs a display, and none was found (DISPLAY is not set); "
             "use --gif to render frames headless instead"
         )
-    kind, arg = parse_world_name(name)
-    if kind == "rail":
-        return RailWorld(arg, load_morphology(morphology or "thesis"), world_options)
-    full = name + ("+vaam" if world_options.vaam else "")
-    return HexapodWorld(load_morphology(morphology or arg), world_options, name=full)
+    morph = load_morphology(morphology or spec.settings["morphology"])
+    return BUILDERS[spec.kind](spec, morph, world_options)
+
+
+def pybullet_world(name: str) -> WorldSpec:
+    """The registry entry of a pybullet world, else an InputError listing them (a
+    physics-free stand-in has no scene to replay)."""
+    spec = world_spec(name)
+    if not spec.physics:
+        raise InputError(
+            f"world {spec.name!r} has no physics; expected one of "
+            f"{', '.join(world_names(physics=True))}",
+            key="world",
+        )
+    return spec
+
+
+def _rail_world(spec: WorldSpec, morph: Morphology, options: WorldOptions) -> World:
+    """A registered rail world: its leg type on the rail."""
+    return RailWorld(spec.settings["leg_type"], morph, options)
+
+
+def _hexapod_world(spec: WorldSpec, morph: Morphology, options: WorldOptions) -> World:
+    """A registered hexapod world, named as asked (with ``+vaam`` when the option is on)."""
+    return HexapodWorld(morph, options, name=spec.name + ("+vaam" if options.vaam else ""))
+
+
+BUILDERS: dict[str, Callable[[WorldSpec, Morphology, WorldOptions], World]] = {
+    "rail": _rail_world,
+    "hexapod": _hexapod_world,
+}
+"""The pybullet factory of each world kind of the registry (``nets.worlds``)."""
 
 
 def has_display() -> bool:

@@ -261,7 +261,7 @@ def test_cli_several_nets_print_a_line_each_and_the_summary(capsys):
     ("argv", "fragment"),
     [
         (["missing.yaml"], "missing.yaml: net file not found"),
-        (["seed:stick-insect", "--world", "rail:knee"], "unknown rail leg 'knee'"),
+        (["seed:stick-insect", "--world", "rail:knee"], "unknown world 'rail:knee'"),
         (["seed:hysteresis-pair", "--world", "rail:hind"], "has 2 inputs and 2 outputs"),
     ],
 )

@@ -103,7 +103,7 @@ def test_bad_values_name_file_line_key_and_expectation(tmp_path, text, key, expe
 @pytest.mark.parametrize(
     ("text", "expected"),
     [
-        ("world: rail:hand", "unknown rail leg"),
+        ("world: rail:hand", "unknown world 'rail:hand' (did you mean 'rail:hind'?)"),
         ("world: none\nscenarios: [flatt]", "scenarios[0]: unknown scenario 'flatt'"),
         ("world: rail:hind\nscenarios: [flatt]", "did you mean 'flat'"),
         ("world: none\nseeds: [seed:emtpy]", "seeds[0]: unknown seed 'emtpy'"),

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from nets import seed_net
-from nets.interface import AMOS_MOTORS, interface_for
+from nets.interface import AMOS_MOTORS
+from nets.worlds import interface_for
 from sim import make_world, run_trial
 from sim.morphology import load_morphology
 

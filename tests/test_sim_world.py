@@ -12,13 +12,7 @@ from scenarios import load_scenario
 from sim import load_morphology, make_world
 from sim.morphology import parse_morphology
 from sim.terrain import ground_profile
-from sim.world import parse_world_name, rail_load
-
-
-def test_world_names_parse():
-    assert parse_world_name("rail:hind") == ("rail", "hind")
-    assert parse_world_name("hexapod") == ("hexapod", "thesis")
-    assert parse_world_name("hexapod:thesis") == ("hexapod", "thesis")
+from sim.world import rail_load
 
 
 @pytest.mark.parametrize("name", ["rail", "rail:back", "quadruped", "hexapod:nobody"])

@@ -21,8 +21,8 @@ from typing import Any
 import numpy as np
 
 from benchmarks.peers.common import BenchTask, Scorer
-from evo.tasks import interface_of
 from nets import Net, Neuron, Synapse
+from nets.worlds import interface_for
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -47,7 +47,7 @@ class FixedNet:
 
     @classmethod
     def for_world(cls, world: str, hidden: int) -> FixedNet:
-        sensors, motors = interface_of(world)
+        sensors, motors = interface_for(world)
         neurons = [Neuron(id=k + 1, role="input", label=label) for k, label in enumerate(sensors)]
         first = len(sensors) + 1
         neurons += [

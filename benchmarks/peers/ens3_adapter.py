@@ -54,9 +54,9 @@ from evo.run import Evolution, due_for_trials, start_run
 from evo.schedule import Schedule
 from evo.setup import Prepared, check_semantics
 from evo.streams import Stream
-from evo.tasks import interface_of, interface_world
 from nets import Net, Synapse
 from nets.seeds.basic import empty
+from nets.worlds import interface_for, seed_world
 
 DIRECT_SEED_STREAM = Stream.DIRECT_SEED
 """SeedSequence word of the 'direct' seed net's weights (apart from the engine's streams)."""
@@ -229,7 +229,7 @@ class Ens3Settings:
 def seed_nets(task: BenchTask, settings: Ens3Settings, seed: int) -> list[Net]:
     """The start net of a run: the empty net, or the empty net wired input -> output."""
     if settings.seed_net == "empty":
-        return [empty(interface_world(task.world))]
+        return [empty(seed_world(task.world))]
     if settings.seed_net == "direct":
         return [
             direct_seed(task.world, settings.insert_synapse_sigma, seed, k)
@@ -242,7 +242,7 @@ def direct_seed(world: str, sigma: float, seed: int, index: int = 0) -> Net:
     """The empty net of ``world`` with every input wired to every output (weights N(0, sigma)).
 
     The weights come from (run seed, ``index``): each seed net of a run has its own."""
-    net = empty(interface_world(world))
+    net = empty(seed_world(world))
     rng = np.random.default_rng(np.random.SeedSequence([seed, DIRECT_SEED_STREAM, index]))
     synapses = tuple(
         Synapse(source.id, target.id, float(rng.normal(0.0, sigma)))
@@ -254,7 +254,7 @@ def direct_seed(world: str, sigma: float, seed: int, index: int = 0) -> Net:
 
 def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
     """The ENS3 run config of a benchmark task (what a YAML file would hold)."""
-    sensors, motors = interface_of(task.world)
+    sensors, motors = interface_for(task.world)
     neurons = len(sensors) + len(motors)
     pairs = neurons * len(motors)  # allowed (source, target) pairs of the empty seed
     return RunConfig(

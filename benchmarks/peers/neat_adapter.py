@@ -29,8 +29,8 @@ from typing import Any
 import numpy as np
 
 from benchmarks.peers.common import BenchTask, BudgetExhausted, Scorer
-from evo.tasks import interface_of
 from nets import Net, Neuron, Synapse
+from nets.worlds import interface_for
 
 NEAT_TANH_GAIN = 2.5
 """neat-python's tanh_activation(z) = tanh(2.5 z)."""
@@ -169,7 +169,7 @@ def genome_to_net(genome: Any, config: Any, world: str) -> Net:
     import neat
 
     phenotype = neat.nn.RecurrentNetwork.create(genome, config)
-    sensors, motors = interface_of(world)
+    sensors, motors = interface_for(world)
     genome_config = config.genome_config
     ids: dict[int, int] = {}
     neurons = []
@@ -213,7 +213,7 @@ class NeatMethod:
     name: str = "neat"
 
     def settings(self, task: BenchTask) -> dict[str, Any]:
-        sensors, motors = interface_of(task.world)
+        sensors, motors = interface_for(task.world)
         return {
             **asdict(self.options),
             "initial": self.options.initial_for(len(sensors), len(motors)),
@@ -227,7 +227,7 @@ class NeatMethod:
         """
         import neat
 
-        sensors, motors = interface_of(task.world)
+        sensors, motors = interface_for(task.world)
         neat_seed = int(seed.generate_state(1, np.uint32)[0])
         config = load_neat_config(config_text(self.options, len(sensors), len(motors), neat_seed))
         generation = 0

@@ -15,6 +15,7 @@ from analysis.parameters import Axis, Variation, bias, held, seed_parameter, wei
 from evo.cli.args import (
     add_length_arguments,
     add_net_argument,
+    add_world_argument,
     check_trial_options,
     input_settings,
     net_and_world,
@@ -159,10 +160,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     add_net_argument(mechanism, nargs="+")
-    mechanism.add_argument(
-        "--world",
-        help="world for every net (default: the one each net records; without one, only "
-        "the open loop at zero and the hysteresis loops are measured)",
+    add_world_argument(
+        mechanism,
+        "the one each net records; without one, only the open loop at zero and the "
+        "hysteresis loops are measured",
+        physics=True,
     )
     mechanism.add_argument("--scenario", default="flat", help="scenario (default flat)")
     add_length_arguments(mechanism, steps=500)
@@ -200,7 +202,7 @@ def _addinput_settings(parser: argparse.ArgumentParser) -> None:
 
 
 def _add_trial_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--world", help="world (default: the one the net records, else rail:hind)")
+    add_world_argument(parser, "the one the net records, else rail:hind", physics=True)
     parser.add_argument("--scenario", default="flat", help="scenario (default flat)")
     add_length_arguments(parser, steps=500)
     parser.add_argument("--seed", type=int, default=0, help="first trial seed (default 0)")

@@ -10,15 +10,17 @@ from nets.assignments import parse_assignments
 from nets.errors import InputError
 from nets.model import Net
 
-WORLD_HELP = (
-    "rail:fore, rail:middle, rail:hind, hexapod, hexapod:amos (+vaam), none or none:hexapod; "
-    "default: the world the net records (an evolved net's meta, a seed's world parameter)"
-)
+WORLD_DEFAULT = "the world the net records (an evolved net's meta, a seed's world parameter)"
 
 
-def add_world_argument(parser: argparse.ArgumentParser) -> None:
-    """``--world``, by default the world the net records (see :func:`net_and_world`)."""
-    parser.add_argument("--world", default=None, help=WORLD_HELP)
+def add_world_argument(
+    parser: argparse.ArgumentParser, default: str = WORLD_DEFAULT, *, physics: bool = False
+) -> None:
+    """``--world``, by default the world the net records (see :func:`net_and_world`); the
+    help lists the registered worlds (``physics``: pybullet ones), read as the parser is built."""
+    from nets.worlds import world_help
+
+    parser.add_argument("--world", default=None, help=world_help(default, physics=physics))
 
 
 def net_and_world(
@@ -30,18 +32,15 @@ def net_and_world(
 ):
     """The command's NET (with ``--param``; with ``several`` NETs only the seeds take it)
     and its world (``--world``, else the one the net records, else ``fallback``)."""
-    from evo.tasks import KINEMATIC_WORLDS, interface_world
     from nets.resolve import resolve_for_world
+    from nets.worlds import seed_world
 
-    seed_world = None
-    if args.world in KINEMATIC_WORLDS:  # physics-free stand-ins take the real interface
-        seed_world = interface_world(args.world)
     ref = ref if ref is not None else args.net
     return resolve_for_world(
         ref,
         args.param if ref.startswith("seed:") or not several else [],
         args.world,
-        seed_world=seed_world,
+        seed_world=seed_world(args.world) if args.world else None,
         fallback=fallback,
     )
 

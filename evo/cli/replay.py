@@ -18,7 +18,7 @@ from nets.errors import InputError
 def register(subparsers: argparse._SubParsersAction) -> None:
     replay = subparsers.add_parser("replay", help="run one trial of a net and print its fitness")
     add_net_argument(replay)
-    add_world_argument(replay)
+    add_world_argument(replay, physics=True)
     replay.add_argument(
         "--world-option",
         action="append",
@@ -50,11 +50,11 @@ def cmd_replay(args: argparse.Namespace) -> int:
     from scenarios import load_scenario
     from sim.executor import run_trial
     from sim.render import GifRecorder
-    from sim.world import has_display, make_world, parse_world_name
+    from sim.world import has_display, make_world, pybullet_world
     from sim.world_options import parse_world_options
 
     net, world_name = net_and_world(args)
-    parse_world_name(world_name)
+    pybullet_world(world_name)
     check_trial_options(args)
     if args.gui and not has_display():
         raise InputError(

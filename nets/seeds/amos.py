@@ -32,8 +32,8 @@ from __future__ import annotations
 import numpy as np
 
 from nets.errors import InputError
-from nets.interface import interface_for
 from nets.model import Net, Neuron, Synapse
+from nets.worlds import interface_for
 
 A, B, C = 1.7246, -2.48285, -1.7246
 TAU, TAU_L = 16, 48

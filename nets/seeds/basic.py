@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from nets.interface import interface_for
 from nets.model import Net, Neuron, Synapse
+from nets.worlds import interface_for
 
 
 def io_neurons(world: str = "rail") -> tuple[Neuron, ...]:
