@@ -17,7 +17,6 @@ from typing import Any
 from evo.schedule import Schedule, value_at
 from nets.connector import COUPLING_MODES
 
-WORLDS_WITHOUT_PHYSICS = ("none", "none:hexapod")
 REEVALUATE_CHOICES = ("always", "average", "never", "elite")
 
 
@@ -269,8 +268,9 @@ class Coevolution:
 @dataclass(frozen=True, kw_only=True)
 class RunConfig:
     world: str = option("rail:hind", live=False)
-    """'rail:fore', 'rail:middle', 'rail:hind', 'hexapod', or 'none' / 'none:hexapod' (no
-    physics: kinematic stand-ins for one rail leg / the hexapod, see README)."""
+    """A registered world (nets.worlds): 'rail:fore', 'rail:middle', 'rail:hind', 'hexapod',
+    'hexapod:MORPHOLOGY' (a file in sim/morphologies: 'hexapod:amos'), or 'none' /
+    'none:hexapod' (no physics: kinematic stand-ins for one rail leg / the hexapod, see README)."""
     world_options: dict[str, Any] = option(factory=dict, live=False)
     """World settings (fields of sim.world.WorldOptions), e.g. {rail_clearance: -0.04}
     lowers the rail's stop so a leg must carry the body, {ground: soft}."""
