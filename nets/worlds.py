@@ -119,15 +119,24 @@ def world_help(default: str = "the world the net records", *, physics: bool = Fa
 def interface_for(world: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
     """(sensor labels, motor labels) of a world ('rail:hind', 'hexapod:amos+vaam'), or of
     the world a seed net records ('rail': any rail leg)."""
-    base = split_world_name(world)[0]
-    twin = next((s for s in _REGISTRY.values() if s.net_world == base), None)
-    spec = twin if base not in _REGISTRY and twin is not None else world_spec(world)
+    spec = _recorded_world(world) or world_spec(world)
     return spec.interface.sensors, spec.interface.motors
+
+
+def _recorded_world(world: str) -> WorldSpec | None:
+    """The stand-in whose seed nets record ``world`` ('rail'), if that names no world itself."""
+    base = split_world_name(world)[0]
+    _register_shipped()
+    if base in _REGISTRY:
+        return None
+    return next((spec for spec in _REGISTRY.values() if spec.net_world == base), None)
 
 
 def seed_world(world: str) -> str:
     """The ``world`` parameter a seed net for ``world`` is built with: the world as named,
-    or a physics-free stand-in's pybullet twin ('none' -> 'rail')."""
+    or a physics-free stand-in's pybullet twin ('none' -> 'rail'); 'rail' stays 'rail'."""
+    if _recorded_world(world) is not None:
+        return world
     return world_spec(world).net_world or world
 
 

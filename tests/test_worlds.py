@@ -111,6 +111,7 @@ def test_seeds_for_physics_free_worlds_take_their_pybullet_twins_interface():
     assert seed_world("none") == "rail" and seed_world("none:hexapod") == "hexapod"
     assert seed_world("hexapod:amos+vaam") == "hexapod:amos+vaam"  # as named: net meta unchanged
     assert interface_for("rail") == (LEG_INTERFACE.sensors, LEG_INTERFACE.motors)
+    assert seed_world("rail") == "rail"  # what co-evolution's leg populations are built for
 
 
 @pytest.fixture
