@@ -27,10 +27,10 @@ from typing import Any
 import numpy as np
 
 from nets.errors import InputError
+from nets.worlds import world_names
 from scenarios import load_scenario
 from sim._pybullet import pybullet as p
 from sim.executor import NET_FAILURE, TrialRecording, TrialResult
-from sim.morphology import list_morphologies
 from sim.render import FrameRecorder
 from sim.world import make_world
 
@@ -55,9 +55,10 @@ def env_id(world: str) -> str:
 
 
 def _worlds() -> tuple[str, ...]:
-    """Every world with an id: the three rail legs, then a hexapod per morphology."""
-    hexapods = [f"hexapod:{m}" for m in list_morphologies() if m != "thesis"]
-    return ("rail:fore", "rail:middle", "rail:hind", "hexapod", *hexapods)
+    """Every registered pybullet world (:mod:`nets.worlds`) with its own id: rail legs and
+    hexapods ('hexapod:thesis' is 'hexapod')."""
+    by_id = {env_id(name): name for name in reversed(world_names(physics=True))}
+    return tuple(reversed(by_id.values()))
 
 
 class WorldEnv(gymnasium.Env):
