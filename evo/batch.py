@@ -21,12 +21,16 @@ import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import yaml
 
 from nets.errors import InputError
 from nets.files import write_atomic
+
+if TYPE_CHECKING:
+    from evo.store import RunState
 
 SUMMARY_COLUMNS = (
     "seed",
@@ -68,10 +72,9 @@ def run_batch(
     backend: str = "loky",
     scheduler: str | None = None,
     echo: Callable[[str], None] = print,
-) -> list[dict]:
-    """Run ``config`` on every seed into ``out`` (or continue the batch there)."""
-    from evo.api import evolve
-    from evo.api import resume as resume_run
+) -> list[dict] | None:
+    """Run ``config`` on every seed into ``out`` (or continue the batch there): the summary
+    rows, or None if Ctrl-C stopped the batch (``resume=True`` continues it)."""
     from evo.setup import prepare
     from evo.store import RunStore
 
@@ -94,30 +97,57 @@ def run_batch(
             out / "batch.yaml", yaml.safe_dump({"config": config_text, "seeds": list(seeds)})
         )
         config_path = out / "config.yaml"
-    for k, seed in enumerate(seeds):
-        run_dir = out / f"seed-{seed}"
-        prefix = f"seed {seed} ({k + 1} of {len(seeds)})"
-        if (run_dir / "setup.pkl").is_file():
-            _, state = RunStore.open(run_dir)
-            if state.finished:
-                echo(f"{prefix}: finished earlier")
-                continue
-            echo(f"{prefix}: resuming {run_dir}")
-            resume_run(run_dir, jobs=jobs, backend=backend, scheduler=scheduler)
-        else:
-            echo(f"{prefix}: evolving into {run_dir}")
-            evolve(
-                config_path,
-                run_dir,
-                overrides={"seed": seed},
-                jobs=jobs,
-                backend=backend,
-                scheduler=scheduler,
-            )
+    parallel = {"jobs": jobs, "backend": backend, "scheduler": scheduler}
+    if not _run_seeds(config_path, out, seeds, echo, parallel):
+        echo(f"interrupted; the batch stops here (continue it with --resume {out})")
+        return None
     rows = summarise_batch(out, seeds)
     plot_bands(out, seeds, out / "bands.png")
     echo(f"wrote {out / 'summary.csv'} and {out / 'bands.png'}")
     return rows
+
+
+def _run_seeds(
+    config_path: Path,
+    out: Path,
+    seeds: Sequence[int],
+    echo: Callable[[str], None],
+    parallel: dict,
+) -> bool:
+    """Run every seed not finished yet, one after another; False once Ctrl-C stops one
+    (inside a seed's run, which then stops at its last checkpoint, or between runs)."""
+    try:
+        for k, seed in enumerate(seeds):
+            prefix = f"seed {seed} ({k + 1} of {len(seeds)})"
+            state = _run_seed(config_path, out / f"seed-{seed}", seed, prefix, echo, parallel)
+            if state is not None and not state.finished:
+                return False
+    except KeyboardInterrupt:
+        return False
+    return True
+
+
+def _run_seed(
+    config_path: Path,
+    run_dir: Path,
+    seed: int,
+    prefix: str,
+    echo: Callable[[str], None],
+    parallel: dict,
+) -> RunState | None:
+    """Run (or resume) one seed's run; its final state, None if it had finished earlier."""
+    from evo.api import evolve, resume
+    from evo.store import RunStore
+
+    if (run_dir / "setup.pkl").is_file():
+        _, state = RunStore.open(run_dir)
+        if state.finished:
+            echo(f"{prefix}: finished earlier")
+            return None
+        echo(f"{prefix}: resuming {run_dir}")
+        return resume(run_dir, **parallel)
+    echo(f"{prefix}: evolving into {run_dir}")
+    return evolve(config_path, run_dir, overrides={"seed": seed}, **parallel)
 
 
 def _read_batch(out: Path) -> dict:

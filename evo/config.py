@@ -40,6 +40,8 @@ MAX_TRIALS = 1000
 """Trials per scenario and individual."""
 MAX_GENERATIONS = 10_000_000
 """Generation limit (and migration interval): a bound that keeps counters exact."""
+MAX_TRIAL_TIMEOUT = 86_400
+"""Trial timeout, seconds: a day, far beyond the longest trial MAX_STEPS allows."""
 
 
 def option(
@@ -291,6 +293,11 @@ class RunConfig:
     """Run seed: all randomness derives from it."""
     generations: int | None = option(None, min=1, max=MAX_GENERATIONS, schedulable=False)
     """Number of generations to run; null = until stopped (Ctrl-C)."""
+    trial_timeout: int | None = option(None, min=1, max=MAX_TRIAL_TIMEOUT, schedulable=False)
+    """Seconds a trial on a worker may go without a report before it is cancelled (retried
+    once, then failed: a stopped or stuck worker cannot hang the run); null = automatic,
+    ten times the slowest trial so far but at least 60 s (a fresh worker's first trial
+    builds its world). Results do not depend on it unless a trial is cancelled twice."""
     mode: str = option("structure", choices=("structure", "parameters"))
     """'structure': all operators; 'parameters': weight and bias changes only."""
     fitness: dict[str, float] = option(factory=dict)

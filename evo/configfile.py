@@ -260,7 +260,7 @@ def apply_override(config: RunConfig, key: str, value: Any, *, file: str | Path)
     try:
         return parse_config(data, file="command line", base=config)
     except InputError as err:
-        raise InputError(err.message, key=f"--{key}") from None
+        raise InputError(err.message, key=f"--{key.replace('_', '-')}") from None
 
 
 def check_consistency(config: RunConfig, *, file: str | Path) -> None:

@@ -6,18 +6,24 @@ processes (default) or on a dask / ray cluster through joblib's backends. A tria
 comes from :func:`trial_seed` (run seed, generation, individual id, scenario index, trial
 index), so results do not depend on which worker ran it or in what order.
 
-A trial that raises comes back as an error message; a worker that dies takes down its
-batch, which is then retried in halves until the offending job is alone and marked
-failed. Either way the individual is failed, a log line says why, and the run goes on.
+A trial that raises comes back as an error message. Workers cannot change results or
+hang a run: a worker that dies, or a trial that makes no progress for the trial timeout
+(a stopped or stuck worker), ends its round of jobs, and exactly the jobs left without a
+report run again on fresh workers, each counted once (:meth:`Evaluator._guarded`); a
+trial without progress is retried once, then failed. Deaths, cancellations and retries
+are logged (events.log in a run). Either way the run goes on.
 """
 
 from __future__ import annotations
 
 import contextlib
 import math
+import os
+import re
+import time
 import traceback
 from collections.abc import Callable, Iterator, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -32,6 +38,15 @@ TRIAL_STREAM = Stream.TRIAL
 BACKENDS = ("loky", "dask", "ray")
 BACKEND_PACKAGES = {"dask": ("distributed", "ens3[cluster]"), "ray": ("ray", "ray")}
 """Per optional backend: the module it needs and what to install for it."""
+TIMEOUT_FLOOR = 60.0
+"""Seconds the automatic trial timeout never goes below: a fresh worker's first trial also
+imports pybullet and the compiled net code and builds its world (1-6 s measured alone,
+about 35 s for the first generation of two workers starting on two busy cores), and after
+a cancellation every worker is a fresh one."""
+TIMEOUT_FACTOR = 10.0
+"""The automatic trial timeout is this many times the slowest trial reported so far."""
+ATTEMPTS = 2
+"""Runs a trial gets before it is failed, when it made no progress (or killed its worker)."""
 
 
 def check_backend_installed(backend: str) -> None:
@@ -113,10 +128,13 @@ class TrialReport:
     trial: int
     terms: dict[str, float] | None
     error: str | None = None
+    seconds: float = field(default=0.0, compare=False)
+    """Wall time the worker spent on the trial (for the automatic trial timeout)."""
 
 
 def run_job(job: TrialJob) -> TrialReport:
     """Worker entry point: run one trial on this worker's (cached) world."""
+    started = time.perf_counter()
     try:
         outcome = task_for(job.world, job.world_options).run_trial(
             job.net,
@@ -129,12 +147,23 @@ def run_job(job: TrialJob) -> TrialReport:
         bad = [k for k, v in outcome.terms.items() if not math.isfinite(v)]
         if bad:
             raise FloatingPointError(f"non-finite fitness terms: {', '.join(bad)}")
-        return TrialReport(job.individual, job.scenario, job.trial, outcome.terms)
+        return TrialReport(
+            job.individual,
+            job.scenario,
+            job.trial,
+            outcome.terms,
+            seconds=time.perf_counter() - started,
+        )
     except Exception as err:  # noqa: BLE001 - reported as a failed trial, run goes on
         last = traceback.extract_tb(err.__traceback__)[-1:]
         where = f" ({last[0].filename}:{last[0].lineno})" if last else ""
         return TrialReport(
-            job.individual, job.scenario, job.trial, None, f"{type(err).__name__}: {err}{where}"
+            job.individual,
+            job.scenario,
+            job.trial,
+            None,
+            f"{type(err).__name__}: {err}{where}",
+            seconds=time.perf_counter() - started,
         )
 
 
@@ -160,19 +189,37 @@ def fitness_of(
 class Evaluator:
     """Runs trial jobs with joblib: sequential, loky (default), dask or ray.
 
-    Use as a context manager; the worker pool (and the worlds cached in it) lives
-    across generations.
+    Use as a context manager; the worker pool (and the worlds cached in it) lives across
+    generations. Every job gets exactly one report, in job order, whatever happens to
+    the workers: each round of jobs runs on its own ``joblib.Parallel``, and a round that
+    a dead worker or a trial without progress ends is followed by rounds of exactly the
+    jobs it left without a report (see :meth:`_guarded`).
     """
 
-    def __init__(self, jobs: int = 1, backend: str = "loky", scheduler: str | None = None) -> None:
+    def __init__(
+        self,
+        jobs: int = 1,
+        backend: str = "loky",
+        scheduler: str | None = None,
+        *,
+        trial_timeout: float | None = None,
+    ) -> None:
         if backend not in BACKENDS:
             raise ValueError(f"unknown backend {backend!r}")
         self.jobs = jobs
         self.backend = backend
         self.scheduler = scheduler
-        self._stack = contextlib.ExitStack()
-        self._parallel: Any = None
+        self.trial_timeout = trial_timeout
+        """Seconds a trial may go without progress before it is cancelled (None: automatic,
+        see :meth:`timeout`; the run loop sets the config's ``trial_timeout``)."""
+        self.work: Callable[[TrialJob], TrialReport] = run_job
+        """What a worker does with a job (a module-level function: it is pickled)."""
         self.log: Callable[[str], None] = lambda message: None
+        self._stack = contextlib.ExitStack()
+        self._n_jobs: int | None = None
+        """joblib's n_jobs while the pool is up; None: trials run in this process."""
+        self._slowest = 0.0
+        self._relaunches = 0
 
     def __enter__(self) -> Evaluator:
         if self.jobs == 1 and self.backend == "loky":
@@ -187,52 +234,136 @@ class Evaluator:
             client = Client(self.scheduler) if self.scheduler else Client(processes=False)
             self._stack.callback(client.close)
             self._stack.enter_context(joblib.parallel_config(backend="dask"))
-            n_jobs = -1 if self.jobs == 1 else self.jobs
+            self._n_jobs = -1 if self.jobs == 1 else self.jobs
         elif self.backend == "ray":
             from ray.util.joblib import register_ray
 
             register_ray()
             self._stack.enter_context(joblib.parallel_config(backend="ray"))
-            n_jobs = -1 if self.jobs == 1 else self.jobs
+            self._n_jobs = -1 if self.jobs == 1 else self.jobs
         else:
-            n_jobs = self.jobs
-        self._parallel = self._stack.enter_context(
-            joblib.Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1)
-        )
+            from evo.workers import quiet_resource_trackers, tracker_relaunches, watch_parent
+
+            quiet_resource_trackers()
+            self._relaunches = tracker_relaunches()
+            self._stack.enter_context(
+                joblib.parallel_config(
+                    backend="loky", initializer=watch_parent, initargs=(os.getpid(),)
+                )
+            )
+            self._n_jobs = self.jobs
         return self
 
     def __exit__(self, *exc: object) -> None:
-        self._parallel = None
+        self._n_jobs = None
         self._stack.close()
 
-    def run(self, jobs: Sequence[TrialJob]) -> Iterator[TrialReport]:
-        """Reports in job order, yielded as they arrive (for the progress bar)."""
-        if self._parallel is None:
-            for job in jobs:
-                yield run_job(job)
-            return
-        yield from self._run_guarded(list(jobs))
+    def timeout(self) -> float:
+        """Seconds the oldest unreported trial may go without a report before it is
+        cancelled: ``trial_timeout`` if set, else max(:data:`TIMEOUT_FLOOR`,
+        :data:`TIMEOUT_FACTOR` x the slowest trial reported so far)."""
+        if self.trial_timeout is not None:
+            return float(self.trial_timeout)
+        return max(TIMEOUT_FLOOR, TIMEOUT_FACTOR * self._slowest)
 
-    def _run_guarded(self, jobs: list[TrialJob]) -> Iterator[TrialReport]:
+    def run(self, jobs: Sequence[TrialJob]) -> Iterator[TrialReport]:
+        """Reports in job order, one per job, yielded as they arrive (for the progress bar)."""
+        if self._n_jobs is None:
+            for job in jobs:
+                yield self.work(job)
+            return
+        yield from self._guarded(list(enumerate(jobs)), {})
+
+    def _guarded(
+        self, pending: list[tuple[int, TrialJob]], attempts: dict[int, int]
+    ) -> Iterator[TrialReport]:
+        """Reports of ``pending`` (index, job) pairs in order, each exactly once.
+
+        A round ends early when a worker dies or the oldest unreported trial makes no
+        progress for :meth:`timeout` seconds (joblib then kills the local workers); the
+        jobs still without a report run again in new rounds. A trial without progress is
+        retried once, then failed; after a death the missing jobs are split in halves, so a
+        job that kills every worker it runs on ends up alone, and is failed the second time.
+        """
+        while pending:
+            timeout = self.timeout()
+            failure, reported = None, 0
+            with contextlib.closing(self._round([job for _, job in pending], timeout)) as out:
+                while reported < len(pending):
+                    try:
+                        report = next(out)
+                    except Exception as err:  # noqa: BLE001 - a worker died or hung, a cluster failed
+                        failure = err
+                        break
+                    self._check_report(report, pending[reported][1])
+                    reported += 1
+                    self._slowest = max(self._slowest, report.seconds)
+                    yield report
+            self._note_tracker_relaunch()
+            if failure is None:
+                return
+            pending = pending[reported:]
+            stuck, cause = _failure(failure, timeout)
+            index, job = pending[0]
+            if not stuck and len(pending) > 1:
+                half = len(pending) // 2
+                self.log(f"{cause}; the {len(pending)} trials without a report run again")
+                yield from self._guarded(pending[:half], attempts)
+                yield from self._guarded(pending[half:], attempts)
+                return
+            attempts[index] = attempts.get(index, 0) + 1
+            trial = f"individual {job.individual}: {job.scenario} trial {job.trial}"
+            if attempts[index] < ATTEMPTS:
+                self.log(
+                    f"{trial}: {cause}; cancelled, run again with the "
+                    f"{len(pending) - 1} trials after it"
+                )
+                continue
+            message = f"{cause} ({ATTEMPTS} attempts)"
+            self.log(f"{trial}: failed: {message}")
+            yield TrialReport(job.individual, job.scenario, job.trial, None, message)
+            pending = pending[1:]
+
+    def _round(self, jobs: list[TrialJob], timeout: float) -> Iterator[TrialReport]:
+        """The reports of ``jobs``, in order, from a ``joblib.Parallel`` of their own."""
         import joblib
 
-        done: list[TrialReport] = []
-        try:
-            for report in self._parallel(joblib.delayed(run_job)(job) for job in jobs):
-                done.append(report)
-                yield report
-        except (KeyboardInterrupt, GeneratorExit):
-            raise
-        except Exception as err:  # noqa: BLE001 - a worker died or the cluster failed
-            rest = jobs[len(done) :]
-            if len(rest) == 1:
-                job = rest[0]
-                message = f"worker failed: {type(err).__name__}: {err}"
-                self.log(
-                    f"individual {job.individual}: {job.scenario} trial {job.trial}: {message}"
-                )
-                yield TrialReport(job.individual, job.scenario, job.trial, None, message)
-                return
-            half = len(rest) // 2
-            yield from self._run_guarded(rest[:half])
-            yield from self._run_guarded(rest[half:])
+        parallel = joblib.Parallel(
+            n_jobs=self._n_jobs, return_as="generator", batch_size=1, timeout=timeout
+        )
+        return parallel(joblib.delayed(self.work)(job) for job in jobs)
+
+    @staticmethod
+    def _check_report(report: TrialReport, job: TrialJob) -> None:
+        """A report that is not the expected job's is a bug, never a result to count."""
+        if (report.individual, report.scenario, report.trial) != (
+            job.individual,
+            job.scenario,
+            job.trial,
+        ):
+            raise RuntimeError(f"report {report} does not belong to job {job}")
+
+    def _note_tracker_relaunch(self) -> None:
+        """An events.log line when loky's resource tracker had to be started again."""
+        if self.backend != "loky":
+            return
+        from evo.workers import tracker_relaunches
+
+        count = tracker_relaunches()
+        if count > self._relaunches:
+            self.log("a resource tracker of the worker pool died and was started again")
+            self._relaunches = count
+
+
+def _failure(err: Exception, timeout: float) -> tuple[bool, str]:
+    """Whether a round ended for want of progress (joblib's timeout), and why, in one line."""
+    import multiprocessing
+
+    if isinstance(err, (TimeoutError, multiprocessing.TimeoutError)):
+        return True, f"no progress for {timeout:g} s"
+    text = str(err)
+    codes = re.search(r"exit codes of the workers are (.+)", text)
+    if codes:
+        return False, f"a worker died (exit code {codes.group(1).strip()})"
+    first = text.strip().splitlines()[0][:200] if text.strip() else ""
+    return False, f"worker failed: {type(err).__name__}" + (f": {first}" if first else "")

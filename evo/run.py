@@ -248,6 +248,7 @@ class Evolution:
         mode = config.population.reevaluate
         due = due_for_trials(population, config)
         jobs = generation_jobs(due, config, generation)
+        self.evaluator.trial_timeout = config.trial_timeout
         reports: dict[int, list[TrialReport]] = {ind.id: [] for ind in due}
         best = -math.inf
         bar = self._bar(len(jobs), generation)

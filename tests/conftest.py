@@ -60,8 +60,11 @@ def assert_same_run(a, b, files=("best.yaml",)) -> None:
         assert text_a == text_b, name
 
 
-def start_evolve(config_path, out, *, capture: bool = False) -> subprocess.Popen:
-    """``ens3 evolve CONFIG --out OUT`` in a subprocess on one worker, no progress bar."""
+def start_evolve(
+    config_path, out, *, capture: bool = False, jobs: int = 1, extra: tuple[str, ...] = ()
+) -> subprocess.Popen:
+    """``ens3 evolve CONFIG --out OUT`` in a subprocess on ``jobs`` workers, no progress bar
+    (``extra``: more options)."""
     stream = subprocess.PIPE if capture else subprocess.DEVNULL
     command = [
         sys.executable,
@@ -73,7 +76,8 @@ def start_evolve(config_path, out, *, capture: bool = False) -> subprocess.Popen
         str(out),
         "--no-progress",
         "--jobs",
-        "1",
+        str(jobs),
+        *extra,
     ]
     return subprocess.Popen(command, stdout=stream, stderr=stream, text=capture)
 

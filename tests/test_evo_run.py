@@ -14,7 +14,7 @@ from conftest import (
 
 from evo.api import evolve, resume, run_status
 from evo.config import Cost
-from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, run_job
+from evo.evaluate import TrialJob, TrialReport, fitness_of, run_job
 from evo.store import RunStore
 from nets import loads_net, seed_net
 
@@ -385,40 +385,6 @@ def test_a_trial_that_raises_marks_the_individual_failed_and_the_run_goes_on(tmp
     assert "failed: flat trial 0: RuntimeError: simulated physics blow-up" in events
     assert state.generation == 2
     assert any(int(r["failed"]) > 0 for r in state.log_rows)
-
-
-def test_a_dying_worker_fails_only_its_own_job():
-    jobs = [
-        TrialJob(
-            individual=i,
-            world="none",
-            net=seed_net("empty"),
-            scenario="flat",
-            trial=0,
-            steps=5,
-            warmup=0,
-            noise=0.0,
-            seed=i,
-        )
-        for i in range(6)
-    ]
-
-    class DyingPool:
-        def __call__(self, tasks):
-            for task in tasks:
-                function, args, _ = task
-                if args[0].individual == 4:
-                    raise OSError("worker died")
-                yield function(*args)
-
-    evaluator = Evaluator()
-    evaluator._parallel = DyingPool()
-    logged = []
-    evaluator.log = logged.append
-    reports = list(evaluator.run(jobs))
-    assert [r.individual for r in reports] == list(range(6))
-    assert [r.error is not None for r in reports] == [False] * 4 + [True, False]
-    assert "individual 4" in logged[0] and "worker died" in logged[0]
 
 
 def test_fitness_is_weighted_mean_minus_costs():

@@ -34,6 +34,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     evolve.add_argument("--generations", type=int, help="override the generation limit")
     evolve.add_argument(
+        "--trial-timeout",
+        type=int,
+        metavar="SECONDS",
+        help="override the config's trial_timeout: a trial on a worker without a report for "
+        "this long is cancelled, retried once, then failed (default: automatic)",
+    )
+    evolve.add_argument(
         "--jobs",
         type=int,
         default=os.cpu_count() or 1,
@@ -80,9 +87,11 @@ def evolve_command(args: argparse.Namespace) -> int:
     if args.seeds or (args.resume and (Path(args.resume) / "batch.yaml").is_file()):
         return batch_command(args, parallel)
     if args.resume:
-        if args.config or args.out or args.seed is not None:
+        if args.config or args.out or args.seed is not None or args.trial_timeout is not None:
             raise InputError(
-                "--resume takes the run's own config; drop CONFIG, --out and --seed", key="--resume"
+                "--resume takes the run's own config (its trial_timeout is in control.yaml); "
+                "drop CONFIG, --out, --seed and --trial-timeout",
+                key="--resume",
             )
         state = resume(args.resume, generations=args.generations, **parallel)
         out = args.resume
@@ -91,7 +100,11 @@ def evolve_command(args: argparse.Namespace) -> int:
             raise InputError("give a CONFIG.yaml to start a run, or --resume DIR", key="config")
         overrides = {
             k: v
-            for k, v in (("seed", args.seed), ("generations", args.generations))
+            for k, v in (
+                ("seed", args.seed),
+                ("generations", args.generations),
+                ("trial_timeout", args.trial_timeout),
+            )
             if v is not None
         }
         out = args.out or str(Path("runs") / Path(args.config).stem)
@@ -110,9 +123,16 @@ def batch_command(args: argparse.Namespace, parallel: dict) -> int:
     from evo.batch import parse_seeds, run_batch
     from nets.errors import InputError
 
-    if args.seed is not None or args.generations is not None or args.overwrite:
+    if (
+        args.seed is not None
+        or args.generations is not None
+        or args.trial_timeout is not None
+        or args.overwrite
+    ):
         raise InputError(
-            "a batch takes neither --seed, --generations nor --overwrite", key="--seeds"
+            "a batch takes neither --seed, --generations, --trial-timeout (set trial_timeout "
+            "in the config) nor --overwrite",
+            key="--seeds",
         )
     if args.resume:
         out, seeds, config = args.resume, None, None
@@ -134,5 +154,7 @@ def batch_command(args: argparse.Namespace, parallel: dict) -> int:
         scheduler=parallel["scheduler"],
         echo=echo,
     )
+    if rows is None:  # Ctrl-C: exit 0 like an interrupted run, resumable with --resume
+        return 0
     print(f"{out}: {len(rows)} seeds, summary {Path(out) / 'summary.csv'}")
     return 0
