@@ -179,7 +179,7 @@ def _number(value: Any, kind: type, meta: Any, *, schedulable: bool) -> Any:
         raise InputError(f"expected {noun}{extra}, got {_show(value)}")
     if not math.isfinite(value):
         raise InputError(
-            f"expected a finite {noun[2:] if kind is int else 'number'}, got {value!r}"
+            f"expected a finite {'integer' if kind is int else 'number'}, got {value!r}"
         )
     if kind is int and not float(value).is_integer():
         raise InputError(f"expected {noun}, got {value!r}")

@@ -21,6 +21,8 @@ CONFIG_CASES = [
     ("population: {size: 1e300}\n", "population.size: expected an integer between 1 and 10000"),
     ("population: {pressure: .inf}\n", "population.pressure: expected a finite number"),
     ("variation: {insert_neuron: {max_hidden: 1e9}}\n", "max_hidden: expected an integer between"),
+    ("trial_timeout: 0\n", "trial_timeout: expected an integer between 1 and 86400"),
+    ("trial_timeout: .nan\n", "trial_timeout: expected a finite integer, got nan"),
 ]
 
 

@@ -269,3 +269,24 @@ def test_one_and_two_workers_agree_on_a_population_with_a_blowing_up_net(tmp_pat
     assert_same_run(tmp_path / "one", tmp_path / "two")
     events = (tmp_path / "one" / "events.log").read_text()
     assert "generation 0: individual" in events and "failed" in events  # the net blew up
+
+
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        (["--trial-timeout", "0"], "--trial-timeout: expected an integer between 1 and 86400"),
+        (["--seeds", "1-2", "--trial-timeout", "5"], "set trial_timeout in the config"),
+    ],
+)
+def test_a_trial_timeout_that_cannot_be_meant_is_one_line_and_exit_2(
+    tmp_path, capsys, options, message
+):
+    from evo.cli import main
+
+    path = tmp_path / "run.yaml"
+    path.write_text(CONFIG.format(steps=20, generations=1))
+    out = tmp_path / "run"
+    assert main(["evolve", str(path), "--out", str(out), *options]) == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and message in error, error
+    assert not out.exists()
