@@ -314,10 +314,8 @@ class Evaluator:
             attempts[index] = attempts.get(index, 0) + 1
             trial = f"individual {job.individual}: {job.scenario} trial {job.trial}"
             if attempts[index] < ATTEMPTS:
-                self.log(
-                    f"{trial}: {cause}; cancelled, run again with the "
-                    f"{len(pending) - 1} trials after it"
-                )
+                after = f" with the {len(pending) - 1} trials after it" if len(pending) > 1 else ""
+                self.log(f"{trial}: {cause}; {'cancelled, ' if stuck else ''}run again{after}")
                 continue
             message = f"{cause} ({ATTEMPTS} attempts)"
             self.log(f"{trial}: failed: {message}")

@@ -16,7 +16,15 @@ import pytest
 from conftest import assert_same_run, log_without_seconds, start_evolve, wait_for_generations
 
 from evo.api import evolve
-from evo.evaluate import ATTEMPTS, Evaluator, TrialJob, TrialReport, run_job
+from evo.evaluate import (
+    ATTEMPTS,
+    TIMEOUT_FACTOR,
+    TIMEOUT_FLOOR,
+    Evaluator,
+    TrialJob,
+    TrialReport,
+    run_job,
+)
 from nets import dumps_net, seed_net
 
 CONFIG = """\
@@ -97,6 +105,44 @@ def test_a_worker_death_reruns_exactly_the_missing_trials_and_logs_it():
     assert logged == [
         "a worker died (exit code {SIGKILL(-9)}); the 31 trials without a report run again"
     ]
+
+
+def test_a_trial_without_progress_is_run_again_once_then_failed():
+    import multiprocessing
+
+    hung = []
+
+    def hangs(batch, timeout):
+        for job in batch:
+            if job.trial == 0 and (job.individual == 2 or (job.individual == 1 and not hung)):
+                hung.append(job.individual)
+                raise multiprocessing.TimeoutError  # what joblib raises after ``timeout``
+            yield run_job(job)
+
+    work = jobs(16)
+    logged = parallel(evaluator := Evaluator(trial_timeout=7), hangs)
+    reports = list(evaluator.run(work))
+    undisturbed = [run_job(job) for job in work]
+    assert [k for k, r in enumerate(reports) if r.error] == [8]
+    assert reports[8].error == f"no progress for 7 s ({ATTEMPTS} attempts)"
+    assert reports[:8] + reports[9:] == undisturbed[:8] + undisturbed[9:]
+    assert hung == [1, 2, 2]
+    assert logged == [
+        "individual 1: flat trial 0: no progress for 7 s; cancelled, run again with the 11 "
+        "trials after it",
+        "individual 2: flat trial 0: no progress for 7 s; cancelled, run again with the 7 "
+        "trials after it",
+        "individual 2: flat trial 0: failed: no progress for 7 s (2 attempts)",
+    ]
+
+
+def test_the_automatic_trial_timeout_follows_the_slowest_trial():
+    evaluator = Evaluator()
+    assert evaluator.timeout() == TIMEOUT_FLOOR
+    evaluator._slowest = 30.0
+    assert evaluator.timeout() == TIMEOUT_FACTOR * 30.0
+    evaluator.trial_timeout = 5
+    assert evaluator.timeout() == 5.0
 
 
 def hanging(job: TrialJob, folder: str, hangs: dict[int, int]) -> TrialReport:
