@@ -249,6 +249,7 @@ class Evolution:
         due = due_for_trials(population, config)
         jobs = generation_jobs(due, config, generation)
         self.evaluator.trial_timeout = config.trial_timeout
+        self.evaluator.log = lambda message: self.event(f"generation {generation}: {message}")
         reports: dict[int, list[TrialReport]] = {ind.id: [] for ind in due}
         best = -math.inf
         bar = self._bar(len(jobs), generation)

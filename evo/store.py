@@ -8,7 +8,8 @@ Layout (``DIR``)::
     checkpoint.pkl   population and run state after the last evaluated generation
     log.csv          one row per generation (see LOG_COLUMNS)
     lineage.csv      one row per individual: id, parent, birth, island, size, first fitness
-    events.log       resumes, control changes, failed individuals, interruptions
+    events.log       resumes, control changes, failed individuals, interruptions, worker
+                     deaths and cancelled trials and their retries
     best/gen-NNNNN.yaml   best net of each generation
     best.yaml        best net of the last evaluated generation
     best-pruned.yaml that net pruned (config section ``prune``; after the generation limit)
