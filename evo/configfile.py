@@ -179,7 +179,7 @@ def _number(value: Any, kind: type, meta: Any, *, schedulable: bool) -> Any:
         raise InputError(f"expected {noun}{extra}, got {_show(value)}")
     if not math.isfinite(value):
         raise InputError(
-            f"expected a finite {noun[2:] if kind is int else 'number'}, got {value!r}"
+            f"expected a finite {'integer' if kind is int else 'number'}, got {value!r}"
         )
     if kind is int and not float(value).is_integer():
         raise InputError(f"expected {noun}, got {value!r}")
@@ -260,7 +260,7 @@ def apply_override(config: RunConfig, key: str, value: Any, *, file: str | Path)
     try:
         return parse_config(data, file="command line", base=config)
     except InputError as err:
-        raise InputError(err.message, key=f"--{key}") from None
+        raise InputError(err.message, key=f"--{key.replace('_', '-')}") from None
 
 
 def check_consistency(config: RunConfig, *, file: str | Path) -> None:
