@@ -28,6 +28,9 @@ IPSILATERAL_PAIRS = (("R1", "R2"), ("R2", "R3"), ("L1", "L2"), ("L2", "L3"))
 """(anterior, posterior) neighbours on the same side."""
 CONTRALATERAL_PAIRS = (("L1", "R1"), ("L2", "R2"), ("L3", "R3"))
 """(left, right) legs of the same segment."""
+STEPPING = 0.4
+"""Steps per second from which :func:`alternation` counts a leg as stepping in full (the
+slowest walking pace the thesis targets ask for)."""
 TRIPOD = {"ipsilateral": 0.5, "contralateral": 0.5}
 WAVE = {"ipsilateral": 1.0 / 6.0, "contralateral": 0.5}
 
@@ -127,26 +130,32 @@ def gait_of_stance(stance: np.ndarray, legs: Sequence[str], dt: float) -> GaitRe
         phase=phase,
         tripod_index=coordination_index(phase, TRIPOD),
         wave_index=coordination_index(phase, WAVE),
-        alternation=alternation(stance, legs),
+        alternation=alternation(stance, legs, dt),
     )
 
 
-def alternation(stance: np.ndarray, legs: Sequence[str]) -> float | None:
+def alternation(stance: np.ndarray, legs: Sequence[str], dt: float) -> float | None:
     """Mean over neighbouring pairs (ipsilateral and contralateral) of the share of samples
-    in which exactly one of the two legs is in stance; None without such a pair.
+    in which exactly one of the two legs is in stance, scaled by how much both step
+    (``min(1, f / STEPPING)`` each); None without such a pair.
 
     1 when every neighbour swings while the other stands (the tripod at duty factor 0.5),
-    0 when neighbours step together or both stand all the time, about 0.5 for unrelated
-    legs at duty 0.5. Unlike the tripod index it is graded for irregular patterns too, so
-    evolution can climb it (``configs/hexapod_thesis.yaml``).
+    0 when neighbours step together, when legs stand all the time, and for a body resting
+    on one tripod with the other lifted; about 0.5 for unrelated stepping legs. Unlike the
+    tripod index it is graded for irregular patterns, so evolution can climb it.
     """
     stance = np.asarray(stance, dtype=bool)
     stance = stance[:, None] if stance.ndim == 1 else stance
+    if not len(stance):
+        return None
     column = {leg: k for k, leg in enumerate(legs)}
+    stepping = {
+        leg: min(1.0, step_frequency(stance[:, k], dt) / STEPPING) for leg, k in column.items()
+    }
     shares = [
-        float(np.mean(stance[:, column[a]] ^ stance[:, column[b]]))
+        float(np.mean(stance[:, column[a]] ^ stance[:, column[b]])) * stepping[a] * stepping[b]
         for a, b in IPSILATERAL_PAIRS + CONTRALATERAL_PAIRS
-        if a in column and b in column and len(stance)
+        if a in column and b in column
     ]
     return float(np.mean(shares)) if shares else None
 

@@ -73,18 +73,29 @@ def test_flicker_of_a_standing_foot_is_not_stepping():
 
 
 def test_alternation_is_one_for_the_tripod_and_zero_for_legs_in_step():
-    tripod = analyse_gait(pattern(TRIPOD), LEGS, dt=0.1).alternation
-    in_step = analyse_gait(pattern(dict.fromkeys(LEGS, 0.0)), LEGS, dt=0.1).alternation
+    """Period 40 samples at 0.025 s: one step per second."""
+    tripod = analyse_gait(pattern(TRIPOD), LEGS, dt=0.025).alternation
+    in_step = analyse_gait(
+        pattern(dict.fromkeys(LEGS, 0.0)), LEGS, dt=0.025
+    ).alternation  # 1 step/s
     standing = analyse_gait(np.ones((400, 6), dtype=bool), LEGS, dt=0.1).alternation
     assert tripod == pytest.approx(1.0, abs=0.02)
     assert in_step == pytest.approx(0.0, abs=0.02) and standing == 0.0
+
+
+def test_alternation_pays_nothing_for_resting_on_one_tripod_with_the_other_lifted():
+    """Opposite contact without stepping is not alternation (evolution found this)."""
+    still = np.column_stack([np.full(400, leg in ("L1", "R2", "L3")) for leg in LEGS])
+    slow = analyse_gait(pattern(TRIPOD, period=400, steps=1600), LEGS, dt=0.01)  # 0.25 /s
+    assert analyse_gait(still, LEGS, dt=0.1).alternation == 0.0
+    assert slow.alternation == pytest.approx((0.25 / 0.4) ** 2, abs=0.05)
 
 
 def test_alternation_grades_what_the_tripod_index_cannot():
     """Neighbours a quarter cycle apart alternate half the time; long stance lowers it."""
     quarter = {leg: (0.25 * k) % 1.0 for k, leg in enumerate(("R1", "R2", "R3"))}
     quarter |= {"L1": 0.5, "L2": 0.75, "L3": 0.0}
-    half = analyse_gait(pattern(quarter), LEGS, dt=0.1).alternation
-    long_stance = analyse_gait(pattern(TRIPOD, duty=0.8), LEGS, dt=0.1).alternation
+    half = analyse_gait(pattern(quarter), LEGS, dt=0.025).alternation
+    long_stance = analyse_gait(pattern(TRIPOD, duty=0.8), LEGS, dt=0.025).alternation
     assert 0.4 < half < 0.8
     assert long_stance == pytest.approx(0.4, abs=0.03)  # exactly one down 2 x 0.2 of a cycle
