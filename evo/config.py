@@ -293,6 +293,10 @@ class RunConfig:
     """Run seed: all randomness derives from it."""
     generations: int | None = option(None, min=1, max=MAX_GENERATIONS, schedulable=False)
     """Number of generations to run; null = until stopped (Ctrl-C)."""
+    keep_nets: int = option(1, min=1, max=MAX_POPULATION, schedulable=False)
+    """Nets written per generation: the best (``best/gen-NNNNN.yaml``) and, above 1, the best
+    this many ranked (``best/top/gen-NNNNN/rank-KK.yaml``, rank 01 the best) to study a
+    population, not only its winner. Single-population runs only."""
     trial_timeout: int | None = option(None, min=1, max=MAX_TRIAL_TIMEOUT, schedulable=False)
     """Seconds a trial on a worker may go without a report before it is cancelled (retried
     once, then failed: a stopped or stuck worker cannot hang the run); null = automatic,

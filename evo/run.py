@@ -357,26 +357,11 @@ class Evolution:
         state.log_rows.append(row)
         state.lineage_rows.extend(self.lineage(generation))
         if best is not None:
-            net = replace(
-                best.net,
-                name=f"{self.store.path.name}-gen{generation}",
-                description=(
-                    f"best of generation {generation} of run {self.store.path.name} "
-                    f"({state.config.world}, seed {state.config.seed}), fitness {best.fitness:.4g}"
-                ),
-                meta={
-                    **best.net.meta,
-                    "run": self.store.path.name,
-                    "config": str(self.store / "config.yaml"),
-                    "world": state.config.world,
-                    "generation": generation,
-                    "individual": best.id,
-                    "parent": best.parent,
-                    "fitness": best.fitness,
-                    "terms": dict(best.terms),
-                },
-            )
-            self.store.save_best(net, generation)
+            self.store.save_best(self.named(best, generation), generation)
+            if config.keep_nets > 1:
+                ranked = sorted(alive, key=lambda ind: -ind.fitness)[: config.keep_nets]
+                for rank, ind in enumerate(ranked, start=1):
+                    self.store.save_ranked(self.named(ind, generation, rank), generation, rank)
         self.write_logs()
         size = f"{row['best_hidden']}/{row['best_synapses']}" if best else "-"
         self.echo(
@@ -386,6 +371,30 @@ class Evolution:
         )
         if time.monotonic() - self._last_plot > PLOT_INTERVAL:
             self.plot()
+
+    def named(self, ind: Individual, generation: int, rank: int = 1) -> Net:
+        """The individual's net named after the run and generation, with where it came from."""
+        state = self.state
+        place = "best" if rank == 1 else f"rank {rank}"
+        return replace(
+            ind.net,
+            name=f"{self.store.path.name}-gen{generation}" + ("" if rank == 1 else f"-{rank}"),
+            description=(
+                f"{place} of generation {generation} of run {self.store.path.name} "
+                f"({state.config.world}, seed {state.config.seed}), fitness {ind.fitness:.4g}"
+            ),
+            meta={
+                **ind.net.meta,
+                "run": self.store.path.name,
+                "config": str(self.store / "config.yaml"),
+                "world": state.config.world,
+                "generation": generation,
+                "individual": ind.id,
+                "parent": ind.parent,
+                "fitness": ind.fitness,
+                "terms": dict(ind.terms),
+            },
+        )
 
     def _progress(self, generation: int, seconds: float) -> str:
         """'/49': the last generation of the limit (nothing without one)."""

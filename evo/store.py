@@ -11,6 +11,7 @@ Layout (``DIR``)::
     events.log       resumes, control changes, failed individuals, interruptions, worker
                      deaths and cancelled trials and their retries
     best/gen-NNNNN.yaml   best net of each generation
+    best/top/gen-NNNNN/rank-KK.yaml   its best ``keep_nets`` nets, ranked (when above 1)
     best.yaml        best net of the last evaluated generation
     best-pruned.yaml that net pruned (config section ``prune``; after the generation limit)
     best/POP/gen-NNNNN.yaml, best-POP.yaml   the same per population (co-evolution only,
@@ -319,6 +320,14 @@ class RunStore:
         write_atomic(
             self / ("best.yaml" if population is None else f"best-{population}.yaml"), text
         )
+
+    def save_ranked(self, net: Net, generation: int, rank: int) -> None:
+        """best/top/gen-NNNNN/rank-KK.yaml: the generation's ``rank``-th net (``keep_nets``)."""
+        from nets import dumps_net
+
+        target = self.path / "best" / "top" / f"gen-{generation:05d}" / f"rank-{rank:02d}.yaml"
+        target.parent.mkdir(parents=True, exist_ok=True)
+        write_atomic(target, dumps_net(net))
 
 
 def to_csv(rows: list[dict[str, Any]], columns: list[str]) -> str:

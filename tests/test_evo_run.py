@@ -503,3 +503,21 @@ def test_mode_schedule_freezes_the_structure_from_its_generation_on(tmp_path):
     assert any(changed for generation, changed in born if generation < 4)
     late = [changed for generation, changed in born if generation >= 4]
     assert late and not any(late)
+
+
+def test_keep_nets_writes_each_generations_best_nets_ranked_and_changes_nothing_else(tmp_path):
+    from nets import load_net
+
+    evolve(config(tmp_path, generations=2), tmp_path / "one")
+    evolve(config(tmp_path, generations=2, extra="keep_nets: 4\n"), tmp_path / "four")
+    assert not (tmp_path / "one" / "best" / "top").exists()
+    assert log_without_seconds(tmp_path / "one") == log_without_seconds(tmp_path / "four")
+    for generation in (0, 1):
+        folder = tmp_path / "four" / "best" / "top" / f"gen-{generation:05d}"
+        ranked = [load_net(folder / f"rank-{k:02d}.yaml") for k in (1, 2, 3, 4)]
+        assert sorted(p.name for p in folder.iterdir()) == [f"rank-0{k}.yaml" for k in (1, 2, 3, 4)]
+        fitness = [net.meta["fitness"] for net in ranked]
+        assert fitness == sorted(fitness, reverse=True)
+        best = load_net(tmp_path / "four" / "best" / f"gen-{generation:05d}.yaml")
+        assert (ranked[0].neurons, ranked[0].synapses) == (best.neurons, best.synapses)
+        assert len({net.meta["individual"] for net in ranked}) == 4
