@@ -3,7 +3,8 @@
 A step of a small net costs far less than one numpy call's overhead, so the update runs
 as plain loops in one compiled function (cached on disk, compiled at import). Sums run
 bias first, then synapses in the net's order, with no fused multiply-add or reordering:
-results do not depend on the CPU's vector units.
+results do not depend on the CPU's vector units, and equal those of the readable
+definition, :class:`nets.reference.ReferenceNet`, to the bit.
 """
 
 from __future__ import annotations

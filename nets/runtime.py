@@ -17,7 +17,9 @@ calls until :meth:`CompiledNet.reset`.
 
 The state lives in two flat buffers (:mod:`nets.layout`) and ``step`` is one call of a
 numba kernel (:mod:`nets.kernel`) that walks the synapses in the net's order; a delay
-costs nothing extra, it only moves where a synapse reads in the history.
+costs nothing extra, it only moves where a synapse reads in the history. The update's
+definition in plain Python, one synapse at a time, is :mod:`nets.reference`; the kernel
+tests hold the two equal bit for bit.
 """
 
 from __future__ import annotations

@@ -1,65 +1,31 @@
-"""The compiled kernel against a plain per-synapse implementation, and the runtime's inputs.
+"""The compiled kernel against the per-synapse definition (:mod:`nets.reference`), and the
+runtime's inputs.
 
 The kernel sums bias first, then synapses in the net's order, without fused multiply-add,
-and calls the C library's tanh and exp: so a reference written with Python floats and
-:mod:`math` must agree with it exactly, not just closely.
+and calls the C library's tanh and exp: so the reference, written with Python floats and
+:mod:`math`, must agree with it exactly, not just closely.
 """
 
 from __future__ import annotations
 
 import math
 import pickle
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pytest
 
 from nets import Net, Neuron, Synapse, compile_net
 from nets.layout import TRANSFER_CODES
+from nets.reference import SCALAR_TRANSFER, ReferenceNet
 from nets.transfer import TRANSFER_FUNCTIONS, apply_transfer
-
-SCALAR_TRANSFER = {
-    "tanh": math.tanh,
-    "linear": lambda a: a,
-    "step": lambda a: 1.0 if a > 0.0 else 0.0,
-    "clip": lambda a: 1.0 if a > 1.0 else (-1.0 if a < -1.0 else a),
-    "relu": lambda a: a if a > 0.0 or a != a else 0.0,
-    "sigmoid": lambda a: 1.0 / (1.0 + (math.exp(-a) if -a < 700.0 else math.inf)),
-}
-
-
-class Reference:
-    """The update rule, one synapse and one neuron at a time, with clamps and lesions."""
-
-    def __init__(self, net: Net) -> None:
-        self.net = net
-        self.history = [dict.fromkeys(net.ids, 0.0)]  # history[-1] is o(t)
-        self.overrides: dict[int, float] = {}
-        self.silenced: set[tuple[int, int, int]] = set()
-
-    def step(self, x: np.ndarray) -> list[float]:
-        now = dict(self.history[-1])
-        for neuron, value in zip(self.net.inputs, x, strict=True):
-            now[neuron.id] = float(value)
-        now.update(self.overrides)
-        self.history[-1] = now
-        new = dict(now)
-        for neuron in self.net.neurons:
-            if neuron.role == "input":
-                continue
-            a = neuron.bias
-            for s in self.net.synapses:
-                if s.target == neuron.id and len(self.history) > s.delay:
-                    weight = 0.0 if s.key in self.silenced else s.weight
-                    a += weight * self.history[-1 - s.delay][s.source]
-            new[neuron.id] = SCALAR_TRANSFER[neuron.transfer](a)
-        new.update(self.overrides)
-        self.history.append(new)
-        return [new[n.id] for n in self.net.outputs]
 
 
 def random_net(rng: np.random.Generator, delays: tuple[int, ...], hidden: int = 9) -> Net:
     """Three inputs, ``hidden`` hidden and two output neurons of every transfer function,
-    some without incoming synapses, synapses with delays drawn from ``delays``."""
+    some without incoming synapses, synapses with delays drawn from ``delays``, and at
+    least one self-loop (with the longest delay)."""
     names = sorted(TRANSFER_FUNCTIONS)
     neurons = [Neuron(i, "input") for i in (1, 2, 3)]
     for k, i in enumerate(range(4, 4 + hidden + 2)):
@@ -67,7 +33,7 @@ def random_net(rng: np.random.Generator, delays: tuple[int, ...], hidden: int = 
         bias = float(rng.normal(0, 0.3))
         neurons.append(Neuron(i, role, bias=bias, transfer=names[k % len(names)]))
     last = 4 + hidden + 1
-    synapses = {}
+    synapses = {(last, last, max(delays)): Synapse(last, last, 0.8, max(delays))}
     for _ in range(5 * hidden):
         source, target = int(rng.integers(1, last + 1)), int(rng.integers(5, last + 1))
         delay = int(rng.choice(delays))
@@ -75,38 +41,44 @@ def random_net(rng: np.random.Generator, delays: tuple[int, ...], hidden: int = 
     return Net(neurons=tuple(neurons), synapses=tuple(synapses.values()))
 
 
+def interventions(net: Net, rng: np.random.Generator) -> dict[int, Callable[[Any], None]]:
+    """Step -> a call made on both the compiled and the reference net before that step:
+    clamp, silence a neuron, a synapse, all delays of a pair, restore, reset to a state."""
+    hidden = [n.id for n in net.neurons if n.role == "hidden"]
+    synapse, pair = net.synapses[len(net.synapses) // 2], net.synapses[0]
+    start = rng.uniform(-1, 1, len(net.neurons)).tolist()
+    return {
+        40: lambda n: n.clamp(hidden[0], 0.7),
+        60: lambda n: n.silence_neuron(net.outputs[0].id),
+        80: lambda n: n.silence_synapse(synapse.source, synapse.target, synapse.delay),
+        100: lambda n: n.silence_synapse(pair.source, pair.target),
+        120: lambda n: n.restore(),
+        140: lambda n: n.reset(start),
+    }
+
+
 @pytest.mark.parametrize("seed", range(3))
-@pytest.mark.parametrize("delays", [(0,), (0, 1, 2, 3), (1, 4), (0, 9, 30)])
-def test_kernel_equals_the_per_synapse_rule_exactly(delays, seed):
+@pytest.mark.parametrize(
+    "delays", [(0,), (0, 1, 2, 3), (1, 2, 4), (1, 4), (0, 9), (0, 9, 30), (3, 17, 30)]
+)
+def test_kernel_equals_the_reference_stepper_bit_for_bit(delays, seed):
+    # dense delay sets read in place from the doubled ring, sparse ones skip rows
     rng = np.random.default_rng(seed * 100 + sum(delays))
     net = random_net(rng, delays, hidden=int(rng.integers(1, 14)))
-    controller, reference = compile_net(net), Reference(net)
-    hidden = [n.id for n in net.neurons if n.role == "hidden"]
-    synapse = net.synapses[len(net.synapses) // 2]
-    for t, x in enumerate(rng.uniform(-1, 1, (160, 3))):
-        if t == 40:
-            controller.clamp(hidden[0], 0.7)
-            reference.overrides[hidden[0]] = 0.7
-        if t == 60:
-            controller.silence_neuron(net.outputs[0].id)
-            reference.overrides[net.outputs[0].id] = 0.0
-        if t == 80:
-            controller.silence_synapse(synapse.source, synapse.target, synapse.delay)
-            reference.silenced.add(synapse.key)
-        if t == 120:
-            controller.restore()
-            reference.overrides.clear()
-            reference.silenced.clear()
-        out = controller.step(x)
-        expected = reference.step(x)
+    controller, reference = compile_net(net), ReferenceNet(net)
+    calls = interventions(net, rng)
+    for t, x in enumerate(rng.uniform(-1, 1, (180, 3))):
+        for stepper in (controller, reference) if t in calls else ():
+            calls[t](stepper)
+        out, expected = controller.step(x), reference.step(x)
         assert np.all(np.isfinite(out))
-        assert out.tolist() == expected, f"step {t}"
-        state = reference.history[-1]
-        hidden_now = controller.outputs[[net.index_of(i) for i in hidden]]
-        assert hidden_now.tolist() == [state[i] for i in hidden]
+        assert out.tobytes() == expected.tobytes(), f"motors, step {t}"
+        assert controller.outputs.tobytes() == reference.outputs.tobytes(), f"outputs, step {t}"
+        assert controller.activations.tobytes() == reference.activations.tobytes()
+    assert controller.steps_taken == reference.steps_taken == 180 - 140
 
 
-def test_transfer_functions_agree_with_the_numpy_ones():
+def test_transfer_functions_equal_the_reference_ones_and_agree_with_numpy():
     a = np.concatenate(
         [np.linspace(-800, 800, 161), np.linspace(-3, 3, 241)]
         + [[0.0, -0.0, np.inf, -np.inf, np.nan, 1e-300, -1e-300]]
@@ -120,6 +92,8 @@ def test_transfer_functions_agree_with_the_numpy_ones():
             Neuron(a.size + i + 1, "output", bias=-0.0, transfer=name) for i in range(a.size)
         ]
         ours = compile_net(Net(neurons=(*inputs, *outputs), synapses=tuple(identity))).step(a)
+        reference = np.array([SCALAR_TRANSFER[name](value) for value in a.tolist()])
+        assert ours.tobytes() == reference.tobytes(), name  # to the bit, NaN and -0.0 too
         with np.errstate(over="ignore"):
             theirs = apply_transfer(name, a)
         np.testing.assert_array_equal(np.isnan(ours), np.isnan(theirs))

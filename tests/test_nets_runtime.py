@@ -1,11 +1,23 @@
-"""The compiled runtime: ENS3 update order, delays, state, clamps and lesions."""
+"""ENS3 update order, delays, state, clamps and lesions, met by the compiled runtime and by
+the per-synapse definition it is tested against bit for bit (``tests/test_nets_kernel.py``)."""
 
 from __future__ import annotations
+
+from collections.abc import Callable
 
 import numpy as np
 import pytest
 
-from nets import InputError, Net, Neuron, Synapse, compile_net, seed_net
+from nets import CompiledNet, InputError, Net, Neuron, Synapse, compile_net, seed_net
+from nets.reference import ReferenceNet
+
+Stepper = Callable[[Net], CompiledNet | ReferenceNet]
+
+
+@pytest.fixture(params=[compile_net, ReferenceNet], ids=["compiled", "reference"])
+def build(request: pytest.FixtureRequest) -> Stepper:
+    """Both steppers of a net: every rule here holds for the runtime and its definition."""
+    return request.param
 
 
 def chain(k: int, delay_on_last: int = 0) -> Net:
@@ -18,9 +30,9 @@ def chain(k: int, delay_on_last: int = 0) -> Net:
     return Net(neurons=tuple(neurons), synapses=tuple(synapses))
 
 
-def first_response(net: Net, calls: int = 30) -> int:
+def first_response(build: Stepper, net: Net, calls: int = 30) -> int:
     """Index of the first step() call whose output shows an impulse given at call 0."""
-    controller = compile_net(net)
+    controller = build(net)
     for call in range(calls):
         out = controller.step([1.0 if call == 0 else 0.0])
         if out[0] != 0.0:
@@ -29,17 +41,17 @@ def first_response(net: Net, calls: int = 30) -> int:
 
 
 @pytest.mark.parametrize("k", [1, 2, 3, 5])
-def test_chain_of_k_synapses_delays_signal_by_k_steps(k):
+def test_chain_of_k_synapses_delays_signal_by_k_steps(build, k):
     # input at time t (call 0) reaches the output at time t + k, returned by call k - 1
-    assert first_response(chain(k)) == k - 1
+    assert first_response(build, chain(k)) == k - 1
 
 
 @pytest.mark.parametrize("d", [1, 2, 7])
-def test_synapse_delay_adds_d_steps(d):
-    assert first_response(chain(3, delay_on_last=d)) == first_response(chain(3)) + d
+def test_synapse_delay_adds_d_steps(build, d):
+    assert first_response(build, chain(3, delay_on_last=d)) == first_response(build, chain(3)) + d
 
 
-def test_update_is_synchronous_not_sequential():
+def test_update_is_synchronous_not_sequential(build):
     # 2 -> 3 and 3 -> 2 swap values each step; a sequential update would copy one into both
     net = Net(
         neurons=(
@@ -48,7 +60,7 @@ def test_update_is_synchronous_not_sequential():
         ),
         synapses=(Synapse(2, 3, 1.0), Synapse(3, 2, 1.0)),
     )
-    controller = compile_net(net)
+    controller = build(net)
     controller.reset(np.array([1.0, -1.0]))
     controller.step()
     assert controller.outputs.tolist() == [-1.0, 1.0]
@@ -56,7 +68,7 @@ def test_update_is_synchronous_not_sequential():
     assert controller.outputs.tolist() == [1.0, -1.0]
 
 
-def test_activation_is_bias_plus_weighted_sum_then_transfer():
+def test_activation_is_bias_plus_weighted_sum_then_transfer(build):
     net = Net(
         neurons=(
             Neuron(1, "input"),
@@ -65,7 +77,7 @@ def test_activation_is_bias_plus_weighted_sum_then_transfer():
         ),
         synapses=(Synapse(1, 3, 0.5), Synapse(2, 3, -2.0)),
     )
-    out = compile_net(net).step([0.4, 0.1])
+    out = build(net).step([0.4, 0.1])
     assert out[0] == pytest.approx(np.tanh(0.3 + 0.5 * 0.4 - 2.0 * 0.1))
 
 
@@ -83,12 +95,12 @@ def test_activation_is_bias_plus_weighted_sum_then_transfer():
         ("tanh", 1.0, np.tanh(1.0)),
     ],
 )
-def test_transfer_functions(transfer, a, expected):
+def test_transfer_functions(build, transfer, a, expected):
     net = Net(neurons=(Neuron(1, "output", bias=a, transfer=transfer),))
-    assert compile_net(net).step()[0] == pytest.approx(expected)
+    assert build(net).step()[0] == pytest.approx(expected)
 
 
-def test_mixed_transfer_functions_in_one_net():
+def test_mixed_transfer_functions_in_one_net(build):
     net = Net(
         neurons=(
             Neuron(1, "output", bias=2.0, transfer="clip"),
@@ -96,11 +108,11 @@ def test_mixed_transfer_functions_in_one_net():
             Neuron(3, "output", bias=-2.0, transfer="relu"),
         )
     )
-    assert compile_net(net).step().tolist() == pytest.approx([1.0, np.tanh(2.0), 0.0])
+    assert build(net).step().tolist() == pytest.approx([1.0, np.tanh(2.0), 0.0])
 
 
-def test_state_persists_until_reset():
-    controller = compile_net(seed_net("oscillator"))
+def test_state_persists_until_reset(build):
+    controller = build(seed_net("oscillator"))
     first = np.array([controller.step(np.zeros(4)).copy() for _ in range(30)])
     controller.reset()
     again = np.array([controller.step(np.zeros(4)).copy() for _ in range(30)])
@@ -108,8 +120,8 @@ def test_state_persists_until_reset():
     assert controller.steps_taken == 30
 
 
-def test_oscillator_seed_oscillates_by_itself():
-    controller = compile_net(seed_net("oscillator"))
+def test_oscillator_seed_oscillates_by_itself(build):
+    controller = build(seed_net("oscillator"))
     tc = np.array([controller.step(np.zeros(4))[0] for _ in range(400)])[200:]
     assert tc.max() > 0.5 and tc.min() < -0.5
     upward_crossings = np.flatnonzero((tc[:-1] < 0) & (tc[1:] >= 0))
@@ -118,16 +130,16 @@ def test_oscillator_seed_oscillates_by_itself():
     assert 30 <= periods.mean() <= 80
 
 
-def test_inputs_carry_sensor_values_unchanged():
+def test_inputs_carry_sensor_values_unchanged(build):
     net = Net(neurons=(Neuron(1, "input", bias=5.0, transfer="step"), Neuron(2, "output")))
-    controller = compile_net(net)
+    controller = build(net)
     controller.step([0.37])
     assert controller.output_of(1) == 0.37
 
 
-def test_clamp_holds_a_neuron_and_release_frees_it():
+def test_clamp_holds_a_neuron_and_release_frees_it(build):
     net = chain(2)
-    controller = compile_net(net)
+    controller = build(net)
     controller.clamp(2, 0.5)
     for _ in range(3):
         out = controller.step([0.0])
@@ -137,26 +149,26 @@ def test_clamp_holds_a_neuron_and_release_frees_it():
     assert controller.output_of(2) == 0.0
 
 
-def test_clamping_an_input_overrides_the_sensor():
-    controller = compile_net(chain(1))
+def test_clamping_an_input_overrides_the_sensor(build):
+    controller = build(chain(1))
     controller.clamp(1, -0.25)
     assert controller.step([0.9])[0] == -0.25
 
 
-def test_silenced_synapse_stops_its_signal_and_restore_brings_it_back():
+def test_silenced_synapse_stops_its_signal_and_restore_brings_it_back(build):
     net = Net(
         neurons=(Neuron(1, "input"), Neuron(2, "input"), Neuron(3, "output", transfer="linear")),
         synapses=(Synapse(1, 3, 1.0), Synapse(2, 3, 1.0)),
     )
-    controller = compile_net(net)
+    controller = build(net)
     controller.silence_synapse(1, 3)
     assert controller.step([1.0, 0.25])[0] == 0.25
     controller.restore()
     assert controller.step([1.0, 0.25])[0] == 1.25
 
 
-def test_silenced_neuron_outputs_zero_and_influences_nobody():
-    controller = compile_net(chain(3))
+def test_silenced_neuron_outputs_zero_and_influences_nobody(build):
+    controller = build(chain(3))
     controller.silence_neuron(3)
     outs = [controller.step([1.0])[0] for _ in range(5)]
     assert outs == [0.0] * 5
@@ -164,9 +176,9 @@ def test_silenced_neuron_outputs_zero_and_influences_nobody():
     assert [controller.step([1.0])[0] for _ in range(3)][-1] == 1.0
 
 
-def test_lesioning_a_missing_synapse_is_an_input_error():
+def test_lesioning_a_missing_synapse_is_an_input_error(build):
     with pytest.raises(InputError, match="no synapse"):
-        compile_net(chain(2)).silence_synapse(1, 3)
+        build(chain(2)).silence_synapse(1, 3)
 
 
 def test_compiling_leaves_the_net_unchanged():
@@ -182,46 +194,3 @@ def test_compiling_leaves_the_net_unchanged():
     controller.silence_synapse(12, 12)
     controller.step(np.zeros(4))
     assert net == copy
-
-
-def reference_run(net: Net, inputs: np.ndarray) -> np.ndarray:
-    """The update rule written out per synapse: the specification the runtime must meet."""
-    ids = [n.id for n in net.neurons]
-    history = [dict.fromkeys(ids, 0.0)]  # history[-1] is o(t)
-    outputs = []
-    for x in inputs:
-        now = dict(history[-1])
-        for neuron, value in zip(net.inputs, x, strict=True):
-            now[neuron.id] = value
-        history[-1] = now
-        new = dict(now)
-        for neuron in net.neurons:
-            if neuron.role == "input":
-                continue
-            a = neuron.bias
-            for s in net.synapses:
-                if s.target == neuron.id and len(history) > s.delay:
-                    a += s.weight * history[-1 - s.delay][s.source]
-            new[neuron.id] = float(np.tanh(a))
-        history.append(new)
-        outputs.append([new[n.id] for n in net.outputs])
-    return np.array(outputs)
-
-
-@pytest.mark.parametrize("delays", [(0,), (0, 1, 2, 3), (1, 2, 4), (0, 9), (3, 17, 30)])
-def test_runtime_matches_the_per_synapse_update_rule_for_any_delays(delays):
-    # dense delay sets run in place from the doubled buffer, sparse ones are gathered
-    rng = np.random.default_rng(len(delays) + max(delays))
-    neurons = [Neuron(1, "input"), Neuron(2, "input")]
-    neurons += [Neuron(i, "hidden", bias=rng.normal(0, 0.3)) for i in range(3, 8)]
-    neurons += [Neuron(8, "output", bias=rng.normal(0, 0.3))]
-    synapses = {}
-    for _ in range(30):
-        source, target = int(rng.integers(1, 9)), int(rng.integers(3, 9))
-        delay = int(rng.choice(delays))
-        synapses[(source, target, delay)] = Synapse(source, target, rng.normal(0, 1.5), delay)
-    net = Net(neurons=tuple(neurons), synapses=tuple(synapses.values()))
-    inputs = rng.uniform(-1, 1, (60, 2))
-    controller = compile_net(net)
-    ours = np.array([controller.step(x) for x in inputs])
-    np.testing.assert_allclose(ours, reference_run(net, inputs), atol=1e-12)
