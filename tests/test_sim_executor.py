@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import math
+from dataclasses import fields
+
 import numpy as np
 import pytest
 
 from nets import InputError, seed_net
 from scenarios import load_scenario
 from sim import make_world, run_trial, run_trials
-from sim.executor import child_seed
+from sim.executor import TrialResult, child_seed
 
 STEPS = 120
 
@@ -84,6 +87,17 @@ def test_fitness_terms_agree_with_each_other_and_with_the_trial(rail, walker):
     assert 0.0 < result.foot_contact_fraction["leg"] < 1.0
 
 
+def test_fitness_terms_are_the_results_scalars_each_finite(rail, walker):
+    # a scalar added to TrialResult but not to its terms (or a term read off the wrong
+    # field) would fail here: the terms are exactly the result's float and bool fields
+    result = run_trial(walker, rail, "flat", STEPS, seed=0)
+    terms = result.fitness_terms
+    scalars = {f.name for f in fields(TrialResult) if f.type in ("float", "bool")}
+    assert set(terms) == scalars - {"net_dt"}
+    assert terms == {name: float(getattr(result, name)) for name in terms}
+    assert all(math.isfinite(value) for value in terms.values())
+
+
 def test_empty_net_is_stuck_and_barely_moves(rail):
     result = run_trial(seed_net("empty", world="rail"), rail, "flat", STEPS, seed=0)
     assert result.oscillation < 0.05
@@ -120,6 +134,7 @@ def test_physics_blow_up_ends_trial_as_failed(rail, walker, monkeypatch):
     result = run_trial(walker, rail, "flat", STEPS, seed=0)
     assert result.failed and result.steps_run < STEPS
     assert result.failure == "the physics went non-finite (NaN)"
+    assert result.fitness_terms["failed"] == 1.0
 
 
 def test_gap_changes_the_trial_compared_with_flat(rail, walker):
