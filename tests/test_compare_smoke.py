@@ -1,11 +1,13 @@
-"""Smoke tests of the peer benchmark (benchmarks/compare.py) on the fast kinematic world."""
+"""Smoke tests of the peer benchmark (benchmarks/compare.py) on the fast kinematic world.
+
+The ENS3 adapter's search policies (costs, restarts, parameter phase, islands, pruning)
+have their own tests, in test_benchmark_policies.py."""
 
 from __future__ import annotations
 
 import argparse
 import math
 import sys
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -22,11 +24,9 @@ from benchmarks import compare  # noqa: E402
 from benchmarks.peers.cma_adapter import CmaMethod, CmaSettings, FixedNet  # noqa: E402
 from benchmarks.peers.common import TASKS, run_method  # noqa: E402
 from benchmarks.peers.ens3_adapter import (  # noqa: E402
-    BudgetedEvolution,
     Ens3Method,
     Ens3Settings,
     direct_seed,
-    run_config,
     seed_nets,
 )
 from benchmarks.peers.neat_adapter import (  # noqa: E402
@@ -229,125 +229,6 @@ def test_direct_seed_wires_every_input_to_every_output_from_the_run_seed() -> No
     assert not empty.synapses and len(empty.inputs) == 4
 
 
-def test_costs_act_on_selection_only_and_late_costs_let_nets_grow_first() -> None:
-    """Generation 0 is recorded alike with and without costs (the recorded fitness has
-    none); huge costs from the start keep nets smaller than costs switched on late."""
-    runs = {}
-    for name, settings in {
-        "free": Ens3Settings(),
-        "costly": Ens3Settings(cost_synapse=5.0),
-        "late": Ens3Settings(cost_synapse=5.0, cost_start=0.6),
-    }.items():
-        with Evaluator(1) as evaluator:
-            runs[name] = run_method(
-                Ens3Method(settings), TASK, budget=120, seed=2, evaluator=evaluator
-            ).evaluations
-    first = Ens3Settings().population_size
-    assert runs["free"][:first] == runs["costly"][:first] == runs["late"][:first]
-    assert any(e.synapses for e in runs["costly"][:first])
-    early = slice(first, 30)  # after the first selection, before the late costs start
-
-    def grown(evaluations):
-        return sum(e.synapses for e in evaluations)
-
-    assert grown(runs["costly"][early]) < grown(runs["late"][early])
-    assert runs["late"][early] == runs["free"][early]
-
-
-def test_ens3_prune_reports_the_pruned_net_with_its_own_fitness() -> None:
-    """compare.py's ens3-prune: evolution stops where the pruning reserve begins (at most
-    prune_share of the budget), every pruning candidate is charged and recorded, and the
-    run reports the pruned net with the fitness it scored (within the tolerance of the
-    unpruned best's)."""
-    method = compare.make_method("ens3-prune", None, None)  # type: ignore[arg-type]
-    assert method.options.prune_share == compare.ENS3_PRUNE["prune_share"] > 0
-    settings = replace(method.options, prune_share=0.4)
-    budget = 121
-    with Evaluator(1) as evaluator:
-        result = run_method(
-            Ens3Method(settings, name="ens3-prune"),
-            TASK,
-            budget=budget,
-            seed=3,
-            evaluator=evaluator,
-        )
-        plain = run_method(
-            Ens3Method(replace(settings, prune_share=0.0), name="ens3-prune"),
-            TASK,
-            budget=budget,
-            seed=3,
-            evaluator=evaluator,
-        )
-    per_net = TASK.trials_per_net
-    assert result.trials_used <= budget
-    assert [e.trials_used for e in result.evaluations] == list(
-        range(per_net, result.trials_used + 1, per_net)
-    )
-    evolved = (budget - 48) // per_net  # the reserve is at most 0.4 x 121 = 48 trials
-    assert result.evaluations[:evolved] == plain.evaluations[:evolved]
-    pairs = zip(result.evaluations, plain.evaluations, strict=False)
-    split = next(k for k, (a, b) in enumerate(pairs) if a != b)  # where pruning starts
-    unpruned = max(e.fitness for e in result.evaluations[:split])
-    assert result.best_fitness >= unpruned - settings.prune_tolerance * abs(unpruned)
-    assert any(
-        (e.fitness, e.hidden, e.synapses) == (result.best_fitness, result.hidden, result.synapses)
-        for e in result.evaluations
-    )
-    best = max(result.evaluations[:split], key=lambda e: e.fitness)
-    assert result.hidden + result.synapses < best.hidden + best.synapses
-    assert result.best_so_far([budget])[0] == result.best_fitness
-
-
-def test_restart_replaces_a_stalled_population_and_keeps_the_best_seen() -> None:
-    """restart_after: the run is the plain one until the first restart, which evaluates
-    the seed net (the empty net) afresh; the result is the best net seen over all."""
-    runs = {}
-    for after in (0, 1):
-        with Evaluator(1) as evaluator:
-            runs[after] = run_method(
-                Ens3Method(Ens3Settings(restart_after=after)),
-                TASK,
-                budget=200,
-                seed=3,
-                evaluator=evaluator,
-            )
-    plain, restarted = runs[0].evaluations, runs[1].evaluations
-    first = Ens3Settings().population_size
-    assert plain[:first] == restarted[:first]
-    assert plain != restarted
-    fresh = [k for k, e in enumerate(restarted) if k >= first and e.synapses == 0]
-    assert fresh, "a restart evaluates the empty seed net again"
-    assert plain[: fresh[0]] == restarted[: fresh[0]]
-    assert runs[1].best_fitness == max(e.fitness for e in restarted)
-    assert runs[1].trials_used == 200
-
-
-def test_parameter_phase_changes_weights_only_after_its_start() -> None:
-    """parameter_phase: the run is the plain one until the switch to the parameters-only
-    mode; after it no net of a new size appears (weights and biases vary only), and the
-    budget is used exactly."""
-    budget, phase = 200, 0.5
-    runs = {}
-    for share in (0.0, phase):
-        with Evaluator(1) as evaluator:
-            runs[share] = run_method(
-                Ens3Method(Ens3Settings(parameter_phase=share, parameter_sigma=0.3)),
-                TASK,
-                budget=budget,
-                seed=3,
-                evaluator=evaluator,
-            )
-    per_net = TASK.trials_per_net
-    start = int((1 - phase) * budget) // per_net  # nets evaluated before the switch
-    after = start + Ens3Settings().population_size  # a generation later: surely switched
-    plain, tuned = runs[0.0].evaluations, runs[phase].evaluations
-    assert plain[:start] == tuned[:start]
-    sizes = {(e.hidden, e.synapses) for e in tuned[:after]}
-    assert {(e.hidden, e.synapses) for e in tuned[after:]} <= sizes
-    assert {(e.hidden, e.synapses) for e in plain[after:]} - sizes, "the plain run grows on"
-    assert runs[phase].trials_used == budget == len(tuned) * per_net
-
-
 def test_resume_reuses_runs_whose_settings_match_and_reruns_changed_ones(
     tmp_path, monkeypatch, capsys
 ) -> None:
@@ -377,126 +258,6 @@ def test_a_setting_added_since_a_run_counts_only_when_it_leaves_its_default() ->
     assert change == "relative: True (new)"
 
 
-def test_ramped_costs_rise_from_zero_to_full_over_the_structural_search(monkeypatch) -> None:
-    seen = []
-    original = BudgetedEvolution.step
-
-    def step(self, generation):  # noqa: ANN001, ANN202
-        original(self, generation)
-        seen.append((self.state.config.cost.synapse, self.parameters_only))
-
-    monkeypatch.setattr(BudgetedEvolution, "step", step)
-    settings = Ens3Settings(cost_synapse=0.01, cost_ramp=True, parameter_phase=0.3)
-    with Evaluator(1) as evaluator:
-        run_method(Ens3Method(settings), TASK, budget=200, seed=1, evaluator=evaluator)
-    costs = [cost for cost, _ in seen]
-    assert costs[0] == 0.0 and costs == sorted(costs)
-    assert 0.0 < costs[len(costs) // 3] < 0.01
-    assert costs[-1] == pytest.approx(0.01)
-    assert seen[-1][1], "the run ended in the parameter phase, at full costs"
-
-
-def test_a_larger_generation_zero_samples_more_start_nets_then_shrinks() -> None:
-    """initial_population_size: generation 0 evaluates that many nets, later generations
-    aim at population_size again."""
-    settings = Ens3Settings(initial_population_size=30, reevaluate="never")
-    config = run_config(TASK, settings, seed=3)
-    assert config.at(0).population.size == 30 and config.at(1).population.size == 20
-    with Evaluator(1) as evaluator:
-        wide = run_method(Ens3Method(settings), TASK, budget=120, seed=3, evaluator=evaluator)
-        plain = run_method(
-            Ens3Method(Ens3Settings(reevaluate="never")),
-            TASK,
-            budget=120,
-            seed=3,
-            evaluator=evaluator,
-        )
-    # generation 0 is the seed net and its varied copies: the plain run's 20 are the
-    # wide run's first 20, and the wide run's next 10 are more of the same kind of copies
-    assert wide.evaluations[:20] == plain.evaluations[:20]
-    assert wide.evaluations[20:30] != plain.evaluations[20:30]
-    assert wide.trials_used == plain.trials_used == 120
-
-
-def test_islands_merge_into_one_population_when_the_parameter_phase_begins(monkeypatch) -> None:
-    """merge_islands: both islands live until the parameter phase; from its first
-    generation on there is one population, and the budget is still used exactly."""
-    seen = []
-    original = BudgetedEvolution.step
-
-    def step(self, generation):  # noqa: ANN001, ANN202
-        original(self, generation)
-        islands = {ind.island for ind in self.state.population}
-        seen.append((self.parameters_only, self.state.config.population.islands, islands))
-
-    monkeypatch.setattr(BudgetedEvolution, "step", step)
-    settings = Ens3Settings(islands=2, parameter_phase=0.5, merge_islands=True)
-    with Evaluator(1) as evaluator:
-        result = run_method(Ens3Method(settings), TASK, budget=200, seed=1, evaluator=evaluator)
-    before = [s for s in seen if not s[0]]
-    after = [s for s in seen if s[0]]
-    assert before and after
-    assert all(count == 2 and islands == {0, 1} for _, count, islands in before)
-    assert all(count == 1 and islands == {0} for _, count, islands in after)
-    assert result.trials_used == 200
-
-
-def test_cma_phase_tunes_the_recorded_best_net_with_its_structure_fixed(monkeypatch) -> None:
-    """parameter_optimizer 'cma': from the switch on, every net is the recorded best net
-    of that moment with other weights and biases (same neurons, same synapses), the
-    first samples lie around that net's own values, and the budget is used exactly."""
-    starts, samples = [], []
-    original_start, original_step = BudgetedEvolution.start_cma, BudgetedEvolution.cma_step
-
-    def start_cma(self, net, parent):  # noqa: ANN001, ANN202
-        assert net is self.best.individual.net, "without prune_before_tuning: the recorded best"
-        starts.append(net)
-        return original_start(self, net, parent)
-
-    def cma_step(self, generation):  # noqa: ANN001, ANN202
-        original_step(self, generation)
-        samples.append([ind.net for ind in self.state.population])
-
-    monkeypatch.setattr(BudgetedEvolution, "start_cma", start_cma)
-    monkeypatch.setattr(BudgetedEvolution, "cma_step", cma_step)
-    settings = Ens3Settings(parameter_phase=0.5, parameter_optimizer="cma", parameter_sigma=0.1)
-    with Evaluator(1) as evaluator:
-        result = run_method(Ens3Method(settings), TASK, budget=200, seed=2, evaluator=evaluator)
-    assert len(starts) == 1 and len(samples) >= 2
-    (tuned,) = starts
-
-    def shape(net):  # noqa: ANN001, ANN202
-        return (
-            [(n.id, n.role) for n in net.neurons],
-            [(s.source, s.target) for s in net.synapses],
-        )
-
-    nets = [net for generation in samples for net in generation]
-    assert all(shape(net) == shape(tuned) for net in nets)
-    values = [s.weight for s in tuned.synapses]
-    first = np.array([[s.weight for s in net.synapses] for net in samples[0]])
-    assert not np.allclose(first, values), "the samples vary the weights"
-    assert np.abs(first - values).max() < 1.0, "around the tuned net's own weights (sigma 0.1)"
-    assert result.trials_used == 200
-    assert result.best_fitness == max(e.fitness for e in result.evaluations)
-
-
-@pytest.mark.parametrize(
-    ("settings", "message"),
-    [
-        ({"parameter_optimizer": "adam"}, "parameter_optimizer 'adam'.*'ens3', 'cma'"),
-        ({"parameter_optimizer": "cma"}, "'cma' needs parameter_phase > 0"),
-        (
-            {"parameter_optimizer": "cma", "parameter_phase": 0.3, "parameter_sigma_end": 0.1},
-            "parameter_sigma_end applies to parameter_optimizer 'ens3' only",
-        ),
-    ],
-)
-def test_parameter_phase_settings_that_would_do_nothing_are_refused(settings, message) -> None:
-    with pytest.raises(ValueError, match=message):
-        Ens3Settings(**settings)
-
-
 def test_tune_names_a_bad_setting_and_what_it_expected() -> None:
     from benchmarks import tune
 
@@ -508,117 +269,6 @@ def test_tune_names_a_bad_setting_and_what_it_expected() -> None:
         "islands": 2,
         "merge_islands": True,
     }
-
-
-def test_parameter_sigma_end_shrinks_the_steps_geometrically_over_the_phase(monkeypatch) -> None:
-    """parameter_sigma_end: constant sigmas before the phase; within it the weight sigma
-    falls from parameter_sigma towards the end value and the bias sigma by the same factor."""
-    seen = []
-    original = BudgetedEvolution.step
-
-    def step(self, generation):  # noqa: ANN001, ANN202
-        original(self, generation)
-        variation = self.state.config.variation
-        seen.append((self.parameters_only, variation.weight.sigma, variation.bias.sigma))
-
-    monkeypatch.setattr(BudgetedEvolution, "step", step)
-    settings = Ens3Settings(parameter_phase=0.6, parameter_sigma=0.4, parameter_sigma_end=0.05)
-    with Evaluator(1) as evaluator:
-        result = run_method(Ens3Method(settings), TASK, budget=300, seed=1, evaluator=evaluator)
-    before = [s for s in seen if not s[0]]
-    after = [s for s in seen if s[0]]
-    assert before and len(after) >= 3
-    assert {(w, b) for _, w, b in before} == {(settings.weight_sigma, settings.bias_sigma)}
-    weights = [w for _, w, _ in after]
-    assert weights[0] == pytest.approx(0.4, rel=0.15)
-    assert all(later < earlier for earlier, later in zip(weights, weights[1:], strict=False))
-    assert 0.05 <= weights[-1] < 0.1
-    assert all(b / settings.bias_sigma == pytest.approx(w / 0.4) for _, w, b in after)
-    assert result.trials_used == 300
-
-
-def test_prune_before_tuning_tunes_the_pruned_net_and_reports_a_tuned_one(monkeypatch) -> None:
-    """Grow, prune, tune: the best net is pruned when the structural search ends, CMA-ES
-    samples only the pruned structure, and the run reports a net of that structure with
-    its own recorded fitness (no pruning at the end); the budget is used exactly."""
-    chosen = []
-    original = BudgetedEvolution.net_to_tune
-
-    def net_to_tune(self):  # noqa: ANN001, ANN202
-        best = self.best.individual.net
-        net, parent = original(self)
-        chosen.append((best, net))
-        return net, parent
-
-    monkeypatch.setattr(BudgetedEvolution, "net_to_tune", net_to_tune)
-    settings = Ens3Settings(
-        parameter_phase=0.4,
-        prune_share=0.2,
-        prune_tolerance=0.2,
-        parameter_optimizer="cma",
-        prune_before_tuning=True,
-    )
-    with Evaluator(1) as evaluator:
-        result = run_method(Ens3Method(settings), TASK, budget=240, seed=4, evaluator=evaluator)
-    assert len(chosen) == 1
-    best, pruned = chosen[0]
-    assert sum(pruned.size) < sum(best.size), "a tolerance of 20 % removes something"
-    assert (result.hidden, result.synapses) == pruned.size
-    assert any(
-        (e.fitness, e.hidden, e.synapses) == (result.best_fitness, *pruned.size)
-        for e in result.evaluations
-    )
-    tail = result.evaluations[-5:]  # CMA-ES's last samples: the pruned structure only
-    assert all((e.hidden, e.synapses) == pruned.size for e in tail)
-    assert result.trials_used == 240
-
-
-def test_final_prune_prunes_the_best_tuned_net_and_reports_it(monkeypatch) -> None:
-    """Grow, prune, tune, prune: the last pruning starts from the net the run would
-    otherwise report (the best tuned one, or the pruned one standing in for its parent),
-    removes something at a tolerance of 20 % and reports that net, charged to the budget."""
-    starts = []
-    original = BudgetedEvolution.prune_recorded_best
-
-    def prune_recorded_best(self, tolerance):  # noqa: ANN001, ANN202
-        if self.cma is not None:  # the final pruning, after the tuning began
-            individual, reference = self.best.individual, self.best.fitness
-            assert individual.net is self.scorer.recorder.best_net
-            assert reference == self.scorer.recorder.best_fitness
-            starts.append((individual.net, reference))
-        return original(self, tolerance)
-
-    monkeypatch.setattr(BudgetedEvolution, "prune_recorded_best", prune_recorded_best)
-    settings = Ens3Settings(
-        parameter_phase=0.4,
-        prune_share=0.1,
-        parameter_optimizer="cma",
-        prune_before_tuning=True,
-        final_prune_share=0.2,
-        final_prune_tolerance=0.2,
-    )
-    with Evaluator(1) as evaluator:
-        result = run_method(Ens3Method(settings), TASK, budget=240, seed=4, evaluator=evaluator)
-    assert len(starts) == 1
-    tuned, fitness = starts[0]
-    assert (result.hidden, result.synapses) != tuned.size
-    assert result.hidden <= tuned.size[0] and result.synapses <= tuned.size[1]
-    assert result.best_fitness >= fitness - 0.2 * abs(fitness)
-    assert any(
-        (e.fitness, e.hidden, e.synapses) == (result.best_fitness, result.hidden, result.synapses)
-        for e in result.evaluations
-    )
-    assert 240 - 0.2 * 240 <= result.trials_used <= 240  # pruning may finish early
-
-
-def test_final_prune_without_prune_before_tuning_is_refused() -> None:
-    with pytest.raises(ValueError, match="final_prune_share needs prune_before_tuning"):
-        Ens3Settings(final_prune_share=0.1, prune_share=0.1)
-
-
-def test_prune_before_tuning_without_cma_or_pruning_is_refused() -> None:
-    with pytest.raises(ValueError, match="prune_before_tuning needs parameter_optimizer 'cma'"):
-        Ens3Settings(prune_before_tuning=True, prune_share=0.1, parameter_phase=0.3)
 
 
 def test_a12_is_the_chance_that_one_seed_beats_the_other() -> None:
