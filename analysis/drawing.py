@@ -1,10 +1,13 @@
 """Pictures of nets and runs: the net as a graph (PNG), its activity over a run (GIF),
 traces of every neuron over time, and fitness curves of run directories.
 
-The graph puts input neurons at the bottom, hidden neurons in the middle and output
-neurons at the top. Synapses are red when excitatory and blue when inhibitory, their
-width grows with |w|, delayed synapses are dashed, and a self-loop is drawn on its
-neuron's outer side. Only matplotlib's Agg renderer is used (no graphviz, no display).
+The graph's geometry comes from :mod:`analysis.net_layout`: inputs at the bottom, hidden
+neurons in the middle, outputs at the top, big nets grouped in framed panels by leg or
+module. Synapses are red when excitatory and blue when inhibitory, their width grows with
+|w|, delayed synapses are dashed, a self-loop is drawn on its group's outer side, and
+synapses between groups are thin curves in orange (excitatory) and purple (inhibitory).
+The figure is fitted to the layout's bounds, so nothing runs off the image. Only
+matplotlib's Agg renderer is used (no graphviz, no display).
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from matplotlib import colormaps
 from matplotlib.axes import Axes
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
-from matplotlib.patches import Circle, FancyArrowPatch
+from matplotlib.patches import Circle, FancyArrowPatch, FancyBboxPatch
 from matplotlib.path import Path as BezierPath
 
 from analysis._figure import (
@@ -31,32 +34,27 @@ from analysis._figure import (
     save_figure,
     save_gif,
 )
+from analysis.net_layout import (
+    LABEL_POINTS,
+    NODE_RADIUS,
+    TITLE_POINTS,
+    NetLayout,
+    fit_layout,
+    loop_controls,
+)
 from nets.errors import InputError
 from nets.model import Net
 
-NODE_RADIUS = 0.22
-ROW_GAP = 1.4
 ROLE_COLOURS = {"input": "#d9f0d3", "hidden": "#eeeeee", "output": "#fde0c5"}
+COUPLING_COLOURS = {True: "#e08214", False: "#8073ac"}
+"""Synapses between groups, by sign (True: excitatory)."""
+TITLE_INCHES = 0.4
+"""Room above the axes for the title."""
 ACTIVITY = colormaps["coolwarm"]
 ACTIVITY_RANGE = Normalize(vmin=-1.0, vmax=1.0)
 
 
 # ---- the net as a graph -------------------------------------------------------------
-def layout(net: Net) -> dict[int, tuple[float, float]]:
-    """Node positions: inputs on row 0, hidden rows above, outputs on the top row."""
-    inputs, hidden, outputs = net.inputs, net.hidden, net.outputs
-    per_row = max(len(inputs), len(outputs), 6)
-    hidden_rows = [hidden[i : i + per_row] for i in range(0, len(hidden), per_row)]
-    rows = [inputs, *hidden_rows, outputs]
-    width = max((len(row) for row in rows), default=1)
-    positions: dict[int, tuple[float, float]] = {}
-    for level, row in enumerate(rows):
-        offset = (width - len(row)) / 2.0
-        for i, neuron in enumerate(row):
-            positions[neuron.id] = (offset + i, level * ROW_GAP)
-    return positions
-
-
 def draw_net(
     net: Net,
     *,
@@ -66,15 +64,17 @@ def draw_net(
     weights: bool | None = None,
     activity: Sequence[float] | None = None,
     title: str | None = None,
+    group: str = "auto",
 ) -> Figure:
     """The net as a graph; written to ``path`` (PNG) if given.
 
     ``weights`` writes each synapse's weight next to it (default: for nets of at most
     16 synapses); ``activity`` colours neurons by output (one value per neuron, in
-    ``net.neurons`` order), blue -1 to red +1."""
-    figure = new_figure(*(size or _default_size(net)), dpi=dpi)
-    ax = figure.add_subplot()
-    nodes = _draw_graph(net, ax, weights=len(net.synapses) <= 16 if weights is None else weights)
+    ``net.neurons`` order), blue -1 to red +1; ``group`` is leg, module, none or auto
+    (:func:`analysis.net_layout.choose_grouping`); ``size`` defaults to 1.2 inches per
+    neuron spacing."""
+    show_weights = len(net.synapses) <= 16 if weights is None else weights
+    figure, ax, nodes = graph_figure(net, size=size, dpi=dpi, weights=show_weights, group=group)
     if activity is not None:
         _colour_nodes(net, nodes, activity)
     ax.set_title(title if title is not None else (net.name or "net"))
@@ -83,18 +83,58 @@ def draw_net(
     return figure
 
 
-def _default_size(net: Net) -> tuple[float, float]:
-    positions = layout(net).values()
-    columns = max((x for x, _ in positions), default=0.0) + 1
-    rows = max((y for _, y in positions), default=0.0) / ROW_GAP + 1
-    return (max(4.0, 1.1 * columns + 1.0), max(3.0, 1.3 * rows + 1.0))
+def graph_figure(
+    net: Net,
+    *,
+    size: tuple[float, float] | None = None,
+    dpi: int = 100,
+    weights: bool = False,
+    group: str = "auto",
+) -> tuple[Figure, Axes, dict[int, Circle]]:
+    """A figure holding the net's graph, its axes fitted to the layout's bounds below a
+    title strip, and the circle of each neuron (to colour by activity)."""
+    layout, (width, height) = fit_layout(net, group=group, size=size, title_inches=TITLE_INCHES)
+    figure = new_figure(width, height, dpi=dpi)
+    figure.set_layout_engine("none")
+    ax = figure.add_axes((0.0, 0.0, 1.0, 1.0 - TITLE_INCHES / height))
+    nodes = _draw_graph(net, layout, ax, weights=weights)
+    bounds = layout.bounds
+    ax.set_xlim(bounds.x0, bounds.x1)
+    ax.set_ylim(bounds.y0, bounds.y1)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.axis("off")
+    return figure, ax, nodes
 
 
-def _draw_graph(net: Net, ax: Axes, *, weights: bool) -> dict[int, Circle]:
-    positions = layout(net)
+def _draw_graph(net: Net, layout: NetLayout, ax: Axes, *, weights: bool) -> dict[int, Circle]:
+    """Frames, neurons, labels and synapses of ``layout`` on ``ax``."""
+    for group in layout.groups:
+        frame = group.frame
+        ax.add_patch(
+            FancyBboxPatch(
+                (frame.x0, frame.y0),
+                frame.width,
+                frame.height,
+                boxstyle="round,pad=0,rounding_size=0.15",
+                facecolor="#f6f6f6",
+                edgecolor="#b0b0b0",
+                lw=0.8,
+                zorder=0,
+            )
+        )
+        ax.text(
+            group.title.x0,
+            group.title.y0,
+            group.name,
+            fontsize=TITLE_POINTS,
+            fontweight="bold",
+            ha="left",
+            va="bottom",
+            zorder=4,
+        )
     nodes: dict[int, Circle] = {}
     for neuron in net.neurons:
-        x, y = positions[neuron.id]
+        x, y = layout.positions[neuron.id]
         circle = Circle(
             (x, y),
             NODE_RADIUS,
@@ -106,58 +146,59 @@ def _draw_graph(net: Net, ax: Axes, *, weights: bool) -> dict[int, Circle]:
         ax.add_patch(circle)
         nodes[neuron.id] = circle
         ax.text(x, y, str(neuron.id), ha="center", va="center", fontsize=8, zorder=4)
-        if neuron.label:
-            below = neuron.role == "input"
-            ax.text(
-                x,
-                y + (-1 if below else 1) * (NODE_RADIUS + 0.08),
-                neuron.label,
-                ha="center",
-                va="top" if below else "bottom",
-                fontsize=7,
-                zorder=4,
-            )
-    xs = [x for x, _ in positions.values()] or [0.0]
-    middle = (min(xs) + max(xs)) / 2.0
+    for nid, text in layout.labels.items():
+        box = layout.label_boxes[nid]
+        above = layout.label_above[nid]
+        ax.text(
+            (box.x0 + box.x1) / 2.0,
+            box.y0 if above else box.y1,
+            text,
+            ha="center",
+            va="bottom" if above else "top",
+            fontsize=LABEL_POINTS,
+            zorder=4,
+            bbox={"boxstyle": "square,pad=0.05", "fc": "white", "ec": "none", "alpha": 0.7},
+        )
     strongest = max((abs(s.weight) for s in net.synapses), default=1.0) or 1.0
-    keys = {(s.source, s.target) for s in net.synapses}
-    for synapse in net.synapses:
-        colour = POSITIVE if synapse.weight >= 0 else NEGATIVE
+    for route in layout.routes:
+        synapse = route.synapse
+        strength = abs(synapse.weight) / strongest
+        if route.coupling:
+            colour = COUPLING_COLOURS[synapse.weight >= 0]
+            width = 0.4 + 1.2 * strength
+        else:
+            colour = POSITIVE if synapse.weight >= 0 else NEGATIVE
+            width = 0.6 + 3.0 * strength
         style = {
             "color": colour,
-            "lw": 0.6 + 3.0 * abs(synapse.weight) / strongest,
+            "lw": width,
             "linestyle": "--" if synapse.delay else "-",
             "arrowstyle": "-|>,head_length=0.5,head_width=0.3",
             "mutation_scale": 10,
-            "zorder": 2,
+            "alpha": 0.75 if route.coupling else 1.0,
+            "zorder": 1 if route.coupling else 2,
         }
-        if synapse.source == synapse.target:
-            x, y = positions[synapse.source]
-            side = -1.0 if x < middle - 1e-9 else 1.0
-            where = _draw_self_loop(ax, (x, y), side, style)
+        if route.loop_side:
+            controls = loop_controls(layout.positions[synapse.source], route.loop_side)
+            codes = [BezierPath.MOVETO] + [BezierPath.CURVE4] * 3
+            ax.add_patch(FancyArrowPatch(path=BezierPath(controls, codes), **style))
         else:
-            a, b = np.array(positions[synapse.source]), np.array(positions[synapse.target])
-            same_row = a[1] == b[1]
-            rad = 0.25 if (synapse.target, synapse.source) in keys else 0.12
-            if same_row and abs(a[0] - b[0]) > 1.0:
-                rad = 0.35
-            arrow = FancyArrowPatch(
-                tuple(a),
-                tuple(b),
-                connectionstyle=f"arc3,rad={rad}",
-                patchA=nodes[synapse.source],
-                patchB=nodes[synapse.target],
-                shrinkA=1,
-                shrinkB=1,
-                **style,
+            ax.add_patch(
+                FancyArrowPatch(
+                    layout.positions[synapse.source],
+                    layout.positions[synapse.target],
+                    connectionstyle=f"arc3,rad={route.rad}",
+                    patchA=nodes[synapse.source],
+                    patchB=nodes[synapse.target],
+                    shrinkA=1,
+                    shrinkB=1,
+                    **style,
+                )
             )
-            ax.add_patch(arrow)
-            d = b - a
-            where = (a + b) / 2.0 + rad / 2.0 * np.array([d[1], -d[0]])
         if weights:
             text = f"{synapse.weight:.3g}" + (f" d{synapse.delay}" if synapse.delay else "")
             ax.text(
-                *where,
+                *route.label_point(layout.positions),
                 text,
                 fontsize=6.5,
                 color=colour,
@@ -166,29 +207,7 @@ def _draw_graph(net: Net, ax: Axes, *, weights: bool) -> dict[int, Circle]:
                 zorder=5,
                 bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.8},
             )
-    ys = [y for _, y in positions.values()] or [0.0]
-    ax.set_xlim(min(xs) - 0.8, max(xs) + 0.8)
-    ax.set_ylim(min(ys) - 0.7, max(ys) + 0.9)
-    ax.set_aspect("equal")
-    ax.axis("off")
     return nodes
-
-
-def _draw_self_loop(
-    ax: Axes, centre: tuple[float, float], side: float, style: dict[str, Any]
-) -> np.ndarray:
-    """A cubic loop on the node's outer side (``side`` +1 right, -1 left), leaving 30
-    degrees above the horizontal and returning 30 degrees below it."""
-    x, y = centre
-    r = NODE_RADIUS
-    dx, dy = side * r * math.cos(math.radians(30)), r * math.sin(math.radians(30))
-    start, end = (x + dx, y + dy), (x + dx, y - dy)
-    loop = BezierPath(
-        [start, (x + side * 0.8, y + 0.45), (x + side * 0.8, y - 0.45), end],
-        [BezierPath.MOVETO, BezierPath.CURVE4, BezierPath.CURVE4, BezierPath.CURVE4],
-    )
-    ax.add_patch(FancyArrowPatch(path=loop, **style))
-    return np.array([x + side * 0.62, y])
 
 
 def _colour_nodes(net: Net, nodes: Mapping[int, Circle], activity: Sequence[float]) -> None:
@@ -233,11 +252,12 @@ def animate_activity(
     stride: int = 1,
     size: tuple[float, float] | None = None,
     dpi: int = 80,
+    group: str = "auto",
 ) -> Path:
     """A GIF of the net whose neurons are coloured by output at each recorded step.
 
     ``trace`` is steps x neurons in ``net.neurons`` order (a replay's or ``run_constant``'s
-    output); every ``stride``-th step becomes a frame."""
+    output); every ``stride``-th step becomes a frame; ``group`` as in :func:`draw_net`."""
     trace = np.asarray(trace, dtype=float)
     if trace.ndim != 2 or trace.shape[1] != len(net.neurons) or trace.shape[0] == 0:
         raise InputError(
@@ -245,9 +265,7 @@ def animate_activity(
         )
     if stride < 1 or fps < 1:
         raise InputError(f"stride and fps must be at least 1, got {stride} and {fps}")
-    figure = new_figure(*(size or _default_size(net)), dpi=dpi)
-    ax = figure.add_subplot()
-    nodes = _draw_graph(net, ax, weights=False)
+    figure, ax, nodes = graph_figure(net, size=size, dpi=dpi, group=group)
     clock = ax.set_title("")
     frames = []
     for t in range(0, trace.shape[0], stride):

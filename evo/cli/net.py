@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.net_layout import GROUPINGS
 from evo.cli.args import add_net_argument, input_settings
 from nets.errors import InputError
 from nets.model import Net
@@ -177,6 +178,13 @@ def register_draw(net_subparsers: argparse._SubParsersAction) -> None:
         default=None,
         help="write weights next to synapses (default: nets of <= 16 synapses)",
     )
+    draw.add_argument(
+        "--group",
+        choices=GROUPINGS,
+        default="auto",
+        help="panels by leg (assembled hexapod nets), by module (the AMOS MNN, meta.modules) "
+        "or none (default auto: whichever the labels name)",
+    )
     draw.add_argument("--gif", metavar="GIF", help="also animate activity over a run")
     draw.add_argument(
         "--trace",
@@ -203,7 +211,7 @@ def cmd_draw(args: argparse.Namespace) -> int:
     net = resolve_net(args.net, args.param)
     if args.gif:
         check_gif_path(args.gif)
-    draw_net(net, path=args.out, weights=args.weights)
+    draw_net(net, path=args.out, weights=args.weights, group=args.group)
     print(f"wrote {args.out}")
     if args.gif:
         if args.trace:
@@ -212,7 +220,7 @@ def cmd_draw(args: argparse.Namespace) -> int:
             from analysis.dynamics import run_constant
 
             trace = run_constant(net, settings=input_settings(net, args.input), steps=args.steps)
-        animate_activity(net, trace, args.gif, fps=args.fps)
+        animate_activity(net, trace, args.gif, fps=args.fps, group=args.group)
         print(f"wrote {args.gif}")
     return 0
 

@@ -71,6 +71,20 @@ MOTOR_ORDER = (
     "BJ",
 )
 
+MODULES = (
+    ("sensors", r".+-angle|[RL][123]\.foot"),
+    ("steering", r"I[1-4]"),
+    ("CPG", r"C[12]"),
+    ("PCPG", r"[SP][12]"),
+    ("PSN", r"psn\d+"),
+    ("VRN", r"vrn[LR]\d"),
+    ("premotor", r"TR|TL|C|Fm|F"),
+    ("falling CTr", r"fallC[RL][123]"),
+    ("motor neurons", r"[TCF][RL][123]|BJ"),
+)
+"""The MNN's modules in signal order, each a regular expression its labels match in full
+(sensors only with a world); ``ens3 net draw`` groups the net by them."""
+
 
 def cpg_phase_lengths(mi: float, steps: int = 3000) -> tuple[float, float]:
     """Mean lengths (steps) of the CPG output's +1 phase (o >= 0.85) and -1 phase."""
