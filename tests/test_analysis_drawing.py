@@ -316,3 +316,14 @@ def test_sweep_grid_and_scan_figures(tmp_path):
         ax = figure.axes[0]
         assert (ax.get_xlabel(), ax.get_ylabel()) == ("cross", ylabel)
         assert list(ax.lines[0].get_xdata()) == [0.4, 0.8]
+
+
+def test_net_draw_command_takes_a_grouping(tmp_path):
+    from evo.cli import main
+
+    out = tmp_path / "hexapod.png"
+    assert main(["net", "draw", str(HEXAPOD), "--out", str(out), "--group", "none"]) == 0
+    assert png_size(out)[0] > png_size(out)[1]  # one wide row of 24 inputs, not six panels
+    with pytest.raises(SystemExit) as exit_info:
+        main(["net", "draw", str(HEXAPOD), "--out", str(out), "--group", "body"])
+    assert exit_info.value.code == 2
