@@ -44,6 +44,15 @@ nets, :func:`summarise`.
     given as mean and interval mean +- 1.96 sd / sqrt(n) (no interval for n = 1). The
     net *depends* on a sensor when, for either quantity, the interval excludes 0 and
     the mean change is at least ``min_effect`` (10 %) of the intact mean.
+(e) **Loop through body and environment.** In the intact trial, the reference TC
+    motor's command is read against its own joint's angle sensor: the angles at which
+    the command turns from backward to forward (crosses 0 upward) and back. A reflex
+    that switched on that angle alone would turn both ways at one angle, give or take
+    the angle's travel in one net step (the loop's delay). A difference of more than
+    ``BODY_LOOP_STEPS`` steps of travel is a hysteresis the net does not hold in a
+    self-loop: the turn is set by other sensors and the body (the foot touching down,
+    the leg lifted), as the thesis put it, by the interaction of motors, environment
+    and sensors.
 """
 
 from __future__ import annotations
@@ -73,9 +82,44 @@ MIN_PERIOD_PEAK = 0.3
 MAX_SENSORS_ONE_BY_ONE = 8
 """Nets with more sensors are lesioned by sensor kind (all legs at once)."""
 ZERO, MEAN, RECORDED = "zero", "mean", "recorded"
+BODY_LOOP_STEPS = 2.0
+"""Switch-angle difference, in net steps of the angle's travel, above which the command-
+position relation is a loop through body and environment, not the loop's delay."""
 
 
 # ---- results -------------------------------------------------------------------------
+@dataclass(frozen=True, kw_only=True)
+class BodyLoop:
+    """(e) A motor's command against its joint's angle in the trial: where it turns."""
+
+    motor: str
+    sensor: str
+    switch_up: float | None
+    """Median angle (sensor value) at which the command crosses 0 upward."""
+    switch_down: float | None
+    travel: float | None
+    """Median change of the angle per net step near the switches (the loop's delay)."""
+    width_steps: float | None
+    """|switch_up - switch_down| in units of ``travel``; None with fewer than two turns
+    each way."""
+
+    @property
+    def is_loop(self) -> bool:
+        """Wider than the delay explains: a hysteresis through body and environment."""
+        return self.width_steps is not None and self.width_steps > BODY_LOOP_STEPS
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "motor": self.motor,
+            "sensor": self.sensor,
+            "switch_up": self.switch_up,
+            "switch_down": self.switch_down,
+            "travel": self.travel,
+            "width_steps": self.width_steps,
+            "is_loop": self.is_loop,
+        }
+
+
 @dataclass(frozen=True, kw_only=True)
 class OpenLoop:
     """The attractor with the sensors held under one condition."""
@@ -214,6 +258,8 @@ class Mechanism:
     closed_loop: ClosedLoop | None
     hysteresis: tuple[HysteresisElement, ...]
     sensors: tuple[SensorEffect, ...]
+    body_loop: BodyLoop | None = None
+    """(e); None without a trial or without a TC motor and its angle sensor."""
     settings: Mapping[str, Any] = field(default_factory=dict)
     """steps, warmup, repeats, seed, scenario, snapshots, open_steps."""
 
@@ -243,6 +289,11 @@ class Mechanism:
         return any(h.used for h in self.elements)
 
     @property
+    def holds_hysteresis(self) -> bool:
+        """A neural hysteresis element or a loop through body and environment."""
+        return bool(self.elements) or (self.body_loop is not None and self.body_loop.is_loop)
+
+    @property
     def dependencies(self) -> tuple[str, ...]:
         return tuple(s.sensor for s in self.sensors if s.depends)
 
@@ -259,6 +310,8 @@ class Mechanism:
             "uses_hysteresis": self.uses_hysteresis,
             "sensors": [s.as_dict() for s in self.sensors],
             "depends_on": list(self.dependencies),
+            "body_loop": None if self.body_loop is None else self.body_loop.as_dict(),
+            "holds_hysteresis": self.holds_hysteresis,
             "settings": dict(self.settings),
         }
 
@@ -369,7 +422,8 @@ def analyse_mechanism(
         hidden=hidden,
         synapses=synapses,
         open_loop=tuple(open_loop),
-        closed_loop=closed_loop(intact[0], warmup),
+        closed_loop=(closed := closed_loop(intact[0], warmup)),
+        body_loop=body_loop(trace, closed.reference, warmup),
         hysteresis=tuple(hysteresis_elements(net, trace=trace, warmup=warmup)),
         sensors=tuple(sensor_dependence(net, trials, intact, min_effect=min_effect, warmup=warmup)),
         settings=settings,
@@ -447,6 +501,39 @@ def closed_loop(result: Any, warmup: int) -> ClosedLoop:
         phases=phases,
         coherence=coherence,
         failed=bool(result.failed),
+    )
+
+
+def body_loop(trace: Any, motor: str, warmup: int) -> BodyLoop | None:
+    """(e) for ``motor`` (a TC motor) and its joint's angle sensor in a recorded trace."""
+    sensor = motor.replace("motor", "angle")
+    if "TC" not in motor or sensor not in trace.sensor_labels:
+        return None
+    start = min(warmup, max(0, len(trace.time) - 8))
+    command = trace.motors[start:, list(trace.motor_labels).index(motor)]
+    angle = trace.sensors[start:, list(trace.sensor_labels).index(sensor)]
+    up = np.flatnonzero((command[:-1] < 0) & (command[1:] >= 0)) + 1
+    down = np.flatnonzero((command[:-1] >= 0) & (command[1:] < 0)) + 1
+    if len(up) < 2 or len(down) < 2:
+        return BodyLoop(
+            motor=motor,
+            sensor=sensor,
+            switch_up=None,
+            switch_down=None,
+            travel=None,
+            width_steps=None,
+        )
+    turns = np.concatenate([up, down])
+    travel = float(np.median(np.abs(angle[turns] - angle[turns - 1])))
+    switch_up, switch_down = float(np.median(angle[up])), float(np.median(angle[down]))
+    width = abs(switch_up - switch_down) / travel if travel > 0 else math.inf
+    return BodyLoop(
+        motor=motor,
+        sensor=sensor,
+        switch_up=switch_up,
+        switch_down=switch_down,
+        travel=travel,
+        width_steps=float(width),
     )
 
 
@@ -663,6 +750,11 @@ class Summary:
     """Nets whose trial input crosses both switch points of one of their elements."""
     with_element_in_trial: int
     """Nets holding an element that had a trial (the ones ``using_element`` counts from)."""
+    with_body_loop: int
+    """Nets whose TC command turns at angles further apart than the loop's delay explains
+    (module docstring, (e))."""
+    holding_hysteresis: int
+    """Nets with a neural hysteresis element or such a loop through body and environment."""
     stepping: int
     """Nets with a closed-loop rhythm (a period found) in their trial."""
     closed_loop: int
@@ -680,6 +772,8 @@ class Summary:
             "with_element": self.with_element,
             "using_element": self.using_element,
             "with_element_in_trial": self.with_element_in_trial,
+            "with_body_loop": self.with_body_loop,
+            "holding_hysteresis": self.holding_hysteresis,
             "stepping": self.stepping,
             "closed_loop": self.closed_loop,
             "sensor_dependent": self.sensor_dependent,
@@ -700,6 +794,8 @@ def summarise(mechanisms: Sequence[Mechanism]) -> Summary:
         with_element=sum(bool(m.elements) for m in mechanisms),
         using_element=sum(m.uses_hysteresis for m in mechanisms),
         with_element_in_trial=sum(bool(m.elements) for m in with_trial),
+        with_body_loop=sum(m.body_loop is not None and m.body_loop.is_loop for m in mechanisms),
+        holding_hysteresis=sum(m.holds_hysteresis for m in mechanisms),
         stepping=sum(m.closed_loop.period is not None for m in with_trial),
         closed_loop=len(with_trial),
         sensor_dependent=sum(bool(m.dependencies) for m in mechanisms),
@@ -723,6 +819,10 @@ def format_summary(summary: Summary) -> str:
         f"the trial crosses both switch points in {summary.using_element} of the "
         f"{summary.with_element_in_trial} with a trial "
         f"(thesis: every net has one, or a hysteresis through body and environment)",
+        f"hysteresis through body and environment (the TC command turns at angles more than "
+        f"{BODY_LOOP_STEPS:g} steps of travel apart): {summary.with_body_loop} of "
+        f"{summary.closed_loop} with a trial; a neural element or such a loop: "
+        f"{summary.holding_hysteresis} of {n} (thesis: all)",
         f"closed-loop rhythm: {summary.stepping} of {summary.closed_loop} with a trial; "
         f"depend on a sensor: {summary.sensor_dependent} of {summary.closed_loop}",
         f"size: hidden neurons median {hidden[0]:g} (range {hidden[1]}-{hidden[2]}), "
@@ -747,10 +847,12 @@ def format_line(mechanism: Mechanism) -> str:
         c = m.closed_loop
         closed = f"{_steps(c.period)} steps, {c.step_frequency:.2f} Hz, {c.forward_distance:.2f} ul"
     used = "-" if m.closed_loop is None else sum(bool(h.used) for h in m.elements)
+    loop = m.body_loop
+    body = "-" if loop is None or loop.width_steps is None else f"{loop.width_steps:.1f} steps"
     return (
         f"{m.name}  [{m.world or 'no world'}]  size {m.hidden}/{m.synapses}  "
         f"open: {', '.join(shown)} ({m.open_loop_class})  closed: {closed}  "
-        f"hysteresis: {len(m.elements)} (used {used})  "
+        f"hysteresis: {len(m.elements)} (used {used})  body loop: {body}  "
         f"depends on: {', '.join(m.dependencies) or '-'}"
     )
 
@@ -806,6 +908,14 @@ def format_report(mechanism: Mechanism) -> str:
         lines.append(
             f"  {h.neuron:<14} self {h.self_weight:.3g}: switch up {h.switch_up:.3g}, "
             f"down {h.switch_down:.3g}, width {h.width:.3g}{trial}"
+        )
+    loop = m.body_loop
+    if loop is not None and loop.width_steps is not None:
+        verdict = "a loop through body and environment" if loop.is_loop else "the delay only"
+        lines.append(
+            f"body loop: {loop.motor} turns forward at {loop.sensor} {loop.switch_up:.3g}, "
+            f"back at {loop.switch_down:.3g}: {loop.width_steps:.1f} steps of travel "
+            f"({loop.travel:.3g} per step), {verdict}"
         )
     if m.sensors:
         lines.append(

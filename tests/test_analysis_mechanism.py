@@ -11,6 +11,8 @@ import pytest
 
 from analysis.hysteresis import single_neuron, single_neuron_switches
 from analysis.mechanism import (
+    BODY_LOOP_STEPS,
+    body_loop,
     analyse_mechanism,
     closed_loop,
     format_report,
@@ -270,3 +272,56 @@ def test_cli_bad_input_is_one_line_and_exit_2(cli, argv, fragment):
     assert result.returncode == 2
     lines = [line for line in result.stderr.splitlines() if not line.startswith("pybullet build")]
     assert len(lines) == 1 and lines[0].startswith("ens3: error:") and fragment in lines[0]
+
+
+def triangle_trace(switch_forward: float, switch_back: float, travel: float = 0.05):
+    """A TC angle sweeping between two turning angles at ``travel`` per step, its command
+    +1 on the way forward and -1 on the way back (a relay with those switch points)."""
+    angles, commands, angle, command = [], [], switch_forward, 1.0
+    for _ in range(400):
+        angles.append(angle)
+        commands.append(command)
+        angle += travel * command
+        if command > 0 and angle >= switch_back:
+            command = -1.0
+        elif command < 0 and angle <= switch_forward:
+            command = 1.0
+    return SimpleNamespace(
+        time=np.arange(400) * 0.1,
+        motors=np.array(commands)[:, None],
+        sensors=np.array(angles)[:, None],
+        motor_labels=("TC-motor",),
+        sensor_labels=("TC-angle",),
+    )
+
+
+def test_body_loop_measures_the_gap_between_the_turning_angles_in_steps_of_travel():
+    wide = body_loop(triangle_trace(-0.5, 0.5), "TC-motor", warmup=20)
+    assert wide.switch_up == pytest.approx(-0.5, abs=0.06)
+    assert wide.switch_down == pytest.approx(0.5, abs=0.06)
+    assert wide.travel == pytest.approx(0.05)
+    assert wide.width_steps == pytest.approx(22, abs=1) and wide.is_loop  # 1.0 + 2 overshoots
+    narrow = body_loop(triangle_trace(-0.05, 0.0), "TC-motor", warmup=20)
+    assert narrow.width_steps <= BODY_LOOP_STEPS and not narrow.is_loop
+
+
+def test_body_loop_needs_turns_and_a_tc_motor_with_its_angle():
+    flat = triangle_trace(-0.5, 0.5)
+    flat.motors[:] = 1.0
+    assert body_loop(flat, "TC-motor", warmup=20).width_steps is None
+    assert body_loop(flat, "CTr-motor", warmup=20) is None
+
+
+def test_a_reflex_on_its_own_angle_alone_turns_by_delay_and_a_stepping_leg_through_its_body():
+    """The rail leg whose TC command is a steep function of its TC angle only oscillates
+    by the loop's delay; the shipped fore leg turns where its other sensors say."""
+    empty = resolve_net("seed:empty")
+    tc_angle, tc_motor = empty.index_of("TC-angle") + 1, empty.index_of("TC-motor") + 1
+    relay = replace(empty, synapses=(Synapse(tc_angle, tc_motor, -20.0, 0),))
+    delay = analyse_mechanism(relay, "rail:hind", steps=200, repeats=1, snapshots=0)
+    assert delay.body_loop is not None and delay.body_loop.width_steps is not None
+    assert not delay.body_loop.is_loop
+    fore = analyse_mechanism(
+        resolve_net("configs/nets/fore.yaml"), "rail:fore", steps=200, repeats=1, snapshots=0
+    )
+    assert fore.body_loop.is_loop and fore.holds_hysteresis and not fore.elements
