@@ -136,12 +136,14 @@ def gait_of_stance(stance: np.ndarray, legs: Sequence[str], dt: float) -> GaitRe
 
 def alternation(stance: np.ndarray, legs: Sequence[str], dt: float) -> float | None:
     """Mean over neighbouring pairs (ipsilateral and contralateral) of the share of samples
-    in which exactly one of the two legs is in stance, scaled by how much both step
-    (``min(1, f / STEPPING)`` each); None without such a pair.
+    in which exactly one of the two legs is in stance, scaled for each leg by how much it
+    steps (``min(1, f / STEPPING)``) and how evenly it divides its time between swing and
+    stance (``4 d (1 - d)`` for duty factor ``d``); None without such a pair.
 
     1 when every neighbour swings while the other stands (the tripod at duty factor 0.5),
-    0 when neighbours step together, when legs stand all the time, and for a body resting
-    on one tripod with the other lifted; about 0.5 for unrelated stepping legs. Unlike the
+    0 when neighbours step together or legs stand all the time; low for a body resting on
+    one tripod with the other lifted, even if the lifted legs touch down now and then
+    (evolution found both); about 0.5 for unrelated legs stepping at duty 0.5. Unlike the
     tripod index it is graded for irregular patterns, so evolution can climb it.
     """
     stance = np.asarray(stance, dtype=bool)
@@ -149,11 +151,13 @@ def alternation(stance: np.ndarray, legs: Sequence[str], dt: float) -> float | N
     if not len(stance):
         return None
     column = {leg: k for k, leg in enumerate(legs)}
-    stepping = {
-        leg: min(1.0, step_frequency(stance[:, k], dt) / STEPPING) for leg, k in column.items()
-    }
+    weight = {}
+    for leg, k in column.items():
+        duty = float(stance[:, k].mean())
+        stepping = min(1.0, step_frequency(stance[:, k], dt) / STEPPING)
+        weight[leg] = stepping * 4.0 * duty * (1.0 - duty)
     shares = [
-        float(np.mean(stance[:, column[a]] ^ stance[:, column[b]])) * stepping[a] * stepping[b]
+        float(np.mean(stance[:, column[a]] ^ stance[:, column[b]])) * weight[a] * weight[b]
         for a, b in IPSILATERAL_PAIRS + CONTRALATERAL_PAIRS
         if a in column and b in column
     ]

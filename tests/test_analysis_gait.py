@@ -89,6 +89,12 @@ def test_alternation_pays_nothing_for_resting_on_one_tripod_with_the_other_lifte
     slow = analyse_gait(pattern(TRIPOD, period=400, steps=1600), LEGS, dt=0.01)  # 0.25 /s
     assert analyse_gait(still, LEGS, dt=0.1).alternation == 0.0
     assert slow.alternation == pytest.approx((0.25 / 0.4) ** 2, abs=0.05)
+    # one tripod stands 95 % of the time, the other touches down for 5 % of each second
+    mostly = pattern({leg: 0.0 for leg in LEGS}, period=40, duty=0.95)
+    for k, leg in enumerate(LEGS):
+        if leg not in ("L1", "R2", "L3"):
+            mostly[:, k] = ~mostly[:, k]
+    assert analyse_gait(mostly, LEGS, dt=0.025).alternation < 0.05
 
 
 def test_alternation_grades_what_the_tripod_index_cannot():
@@ -98,4 +104,5 @@ def test_alternation_grades_what_the_tripod_index_cannot():
     half = analyse_gait(pattern(quarter), LEGS, dt=0.025).alternation
     long_stance = analyse_gait(pattern(TRIPOD, duty=0.8), LEGS, dt=0.025).alternation
     assert 0.4 < half < 0.8
-    assert long_stance == pytest.approx(0.4, abs=0.03)  # exactly one down 2 x 0.2 of a cycle
+    # exactly one down 2 x 0.2 of a cycle, each leg weighted about 4 x 0.8 x 0.2
+    assert 0.1 < long_stance < 0.4 * 0.64**2 + 0.02
