@@ -141,3 +141,26 @@ def test_a_pybullet_only_help_leaves_out_the_physics_free_worlds(capsys):
         build_parser().parse_args(["replay", "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert "hexapod:amos" in text and "none:hexapod" not in text
+
+
+def test_ens3_worlds_lists_every_world_and_shows_one_in_full(capsys):
+    from evo.cli import main
+    from nets.worlds import world_names, world_spec
+
+    assert main(["worlds"]) == 0
+    listed = [line.split()[0] for line in capsys.readouterr().out.splitlines()]
+    assert listed == list(world_names())
+    assert main(["worlds", "hexapod:amos"]) == 0
+    shown = capsys.readouterr().out
+    spec = world_spec("hexapod:amos")
+    assert f"motors ({len(spec.interface.motors)})" in shown
+    assert all(label in shown for label in spec.interface.sensors)
+    assert "alternation" in shown and "scenarios: " in shown
+
+
+def test_ens3_worlds_of_an_unknown_name_is_one_line_and_exit_2(capsys):
+    from evo.cli import main
+
+    assert main(["worlds", "rail:knee"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "rail:hind" in err[0]

@@ -26,11 +26,13 @@ from evo.cli import (
     scenarios,
     seeds,
     status,
+    worlds,
 )
 from nets.errors import InputError
 
 COMMANDS = (
     seeds,
+    worlds,
     net,
     assemble,
     scenarios,
