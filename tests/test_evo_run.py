@@ -1,6 +1,8 @@
 """The generation loop on the physics-free world: runs, logs, determinism, resume, control."""
 
 import signal
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -452,6 +454,30 @@ def test_ctrl_c_stops_cleanly_with_checkpoint_and_exit_0(tmp_path):
     done = len(log_without_seconds(out))
     state = resume(out, generations=done + 1)
     assert state.generation == done
+
+
+@pytest.mark.parametrize("stop", ["SIGTERM", "SIGINT-while-ignored"])
+def test_sigterm_and_an_inherited_ignored_sigint_stop_a_run_as_ctrl_c_does(tmp_path, stop):
+    """Batch schedulers stop jobs with SIGTERM; shells start background jobs with SIGINT
+    ignored: both still stop the run at its last checkpoint, exit 0, resumable."""
+    path = tmp_path / "endless.yaml"
+    path.write_text(CONFIG.format(seed=1, generations="null"))
+    out = tmp_path / "run"
+    ignore = lambda: signal.signal(signal.SIGINT, signal.SIG_IGN)  # noqa: E731
+    process = subprocess.Popen(
+        [sys.executable, "-m", "evo.cli", "evolve", str(path), "--out", str(out), "--no-progress"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=ignore if stop != "SIGTERM" else None,
+    )
+    wait_for_generations(out, 2)
+    process.send_signal(signal.SIGTERM if stop == "SIGTERM" else signal.SIGINT)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 0, err
+    assert "interrupted; last complete generation" in (out / "events.log").read_text()
+    done = len(log_without_seconds(out))
+    assert resume(out, generations=done + 1).generation == done
 
 
 def test_resume_with_new_limit_updates_control_yaml(tmp_path):

@@ -9,7 +9,9 @@ and exit with status 2.
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
+import threading
 
 from evo.cli import (
     analyse,
@@ -61,9 +63,23 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _stop(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
+def stop_on_signals() -> None:
+    """SIGINT and SIGTERM stop a command as Ctrl-C does (a run at its last checkpoint),
+    also when it was started in the background: a non-interactive shell starts background
+    jobs with SIGINT ignored, and batch schedulers stop jobs with SIGTERM."""
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        signal.signal(signal.SIGTERM, _stop)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    stop_on_signals()
     try:
         return int(args.func(args) or 0)
     except InputError as err:
