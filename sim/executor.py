@@ -35,6 +35,11 @@ PACE = 1.2
 """Steps per second: the fastest walking pace ``paced_distance`` pays in full (the top of
 the thesis robot's stepping band; its servos swing the TC joint across its range at most
 about 0.6 times a second)."""
+SLOWEST_PACE = 0.4
+"""Steps per second below which ``paced_distance`` pays only step_frequency / SLOWEST_PACE
+of the distance (the bottom of the stepping band): distance made with (almost) no steps is
+dragged, slid or shaken forward, not walked (evolution found a fore leg that vibrates with
+its foot down: 0.09-0.18 steps/s, duty factor 0.99, 0.062 ul/s, paid in full before)."""
 FALLEN_HEIGHT = 0.5
 """The hexapod has fallen when its body sinks below this fraction of its start height."""
 
@@ -96,9 +101,10 @@ class TrialResult:
     tc_amplitude: float = 0.0
     """joint_amplitude of the thorax-coxa (forward-backward) joints alone."""
     paced_distance: float = 0.0
-    """forward_distance discounted for stepping faster than PACE: times
-    ``min(1, (PACE / step_frequency)^2)``. Many quick twitches of the joints make distance
-    too; this term pays only for distance made at a walking pace."""
+    """forward_distance discounted for stepping faster than PACE, times
+    ``min(1, (PACE / step_frequency)^2)``, or slower than SLOWEST_PACE, times
+    ``step_frequency / SLOWEST_PACE`` (no steps: nothing). Quick twitches of the joints, and
+    a foot shaken on the ground, make distance too; this pays only for walking."""
     alternation: float = 0.0
     """Share of the time neighbouring legs are in opposite phases (:func:`sim.gait.alternation`;
     0 for a single leg)."""
@@ -345,7 +351,7 @@ def _gait_terms(
         np.mean([len(touchdowns(result.stance[:, k])) for k in range(len(labels))])
     )
     result.stride_length = result.forward_distance / steps_per_leg if steps_per_leg else 0.0
-    pace = min(1.0, (PACE / result.step_frequency) ** 2) if result.step_frequency > 0 else 1.0
+    pace = pace_factor(result.step_frequency)
     result.paced_distance = result.forward_distance * pace
     result.alternation = result.gait.alternation or 0.0
     if len(angles):
@@ -353,6 +359,16 @@ def _gait_terms(
         result.joint_amplitude = float(np.mean(used))
         tc = [k for k, slot in enumerate(world.joint_slots) if slot is not None and slot[1] == 0]
         result.tc_amplitude = float(np.mean(used[tc])) if tc else 0.0
+
+
+def pace_factor(step_frequency: float) -> float:
+    """Share of the distance ``paced_distance`` pays at ``step_frequency`` steps per second:
+    1 within [SLOWEST_PACE, PACE], falling linearly to 0 below, as (PACE / f)^2 above."""
+    if step_frequency <= 0:
+        return 0.0
+    if step_frequency < SLOWEST_PACE:
+        return step_frequency / SLOWEST_PACE
+    return min(1.0, (PACE / step_frequency) ** 2)
 
 
 NET_FAILURE = "the net's outputs went non-finite (NaN)"

@@ -101,3 +101,19 @@ def test_a_leg_stepping_at_a_walking_pace_keeps_its_whole_distance():
     result = run_trial(seed_net("stick-insect"), "rail:hind", "flat", 200, seed=0)
     assert 0 < result.step_frequency <= 1.2
     assert result.paced_distance == result.forward_distance > 0
+
+
+def test_distance_made_without_steps_is_not_paid_as_walking():
+    """A fore leg that evolved to vibrate with its foot down moves the body at a walking
+    speed with hardly a step: paced_distance pays only f / 0.4 of it."""
+    from nets import load_net
+    from sim import run_trial
+    from sim.executor import SLOWEST_PACE, pace_factor
+
+    result = run_trial(load_net(DATA / "vibrating_fore.yaml"), "rail:fore", "flat", 200, seed=0)
+    assert result.forward_distance / (180 * result.net_dt) > 0.048  # as fast as a walker
+    assert result.step_frequency < 0.25 and result.duty_factor > 0.95
+    assert result.paced_distance == pytest.approx(
+        result.forward_distance * result.step_frequency / SLOWEST_PACE
+    )
+    assert pace_factor(0.0) == 0.0 and pace_factor(0.8) == 1.0 and pace_factor(2.4) == 0.25
