@@ -12,8 +12,8 @@ import pytest
 from analysis.hysteresis import single_neuron, single_neuron_switches
 from analysis.mechanism import (
     BODY_LOOP_STEPS,
-    body_loop,
     analyse_mechanism,
+    body_loop,
     closed_loop,
     format_report,
     format_summary,
