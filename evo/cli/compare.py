@@ -10,11 +10,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "compare",
         help="two batches (ens3 evolve --seeds): differences of medians with intervals, A12",
         description="For each measure of the batches' summary.csv: the medians, the "
-        "difference of medians (A - B) with a 95 %% bootstrap interval over seeds, and "
+        "difference of medians (A - B) with a 95 % bootstrap interval over seeds, and "
         "Vargha-Delaney A12 (the chance a seed of A beats one of B).",
     )
-    parser.add_argument("a", metavar="BATCH_A")
-    parser.add_argument("b", metavar="BATCH_B")
+    parser.add_argument("a", metavar="BATCH_A", help="a batch directory (ens3 evolve --seeds)")
+    parser.add_argument("b", metavar="BATCH_B", help="the batch it is compared with")
     parser.set_defaults(func=compare_command)
 
 
