@@ -17,7 +17,7 @@ neighbours and 0.5 for contralateral pairs.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -130,11 +130,16 @@ def gait_of_stance(stance: np.ndarray, legs: Sequence[str], dt: float) -> GaitRe
         phase=phase,
         tripod_index=coordination_index(phase, TRIPOD),
         wave_index=coordination_index(phase, WAVE),
-        alternation=alternation(stance, legs, dt),
+        alternation=alternation(stance, legs, frequency, duty),
     )
 
 
-def alternation(stance: np.ndarray, legs: Sequence[str], dt: float) -> float | None:
+def alternation(
+    stance: np.ndarray,
+    legs: Sequence[str],
+    frequency: Mapping[str, float],
+    duty: Mapping[str, float],
+) -> float | None:
     """Mean over neighbouring pairs (ipsilateral and contralateral) of the share of samples
     in which exactly one of the two legs is in stance, scaled for each leg by how much it
     steps (``min(1, f / STEPPING)``) and how evenly it divides its time between swing and
@@ -145,17 +150,18 @@ def alternation(stance: np.ndarray, legs: Sequence[str], dt: float) -> float | N
     one tripod with the other lifted, even if the lifted legs touch down now and then
     (evolution found both); about 0.5 for unrelated legs stepping at duty 0.5. Unlike the
     tripod index it is graded for irregular patterns, so evolution can climb it.
+    ``frequency`` and ``duty`` are the legs' step frequencies and duty factors
+    (:func:`gait_of_stance` has them already).
     """
     stance = np.asarray(stance, dtype=bool)
     stance = stance[:, None] if stance.ndim == 1 else stance
     if not len(stance):
         return None
     column = {leg: k for k, leg in enumerate(legs)}
-    weight = {}
-    for leg, k in column.items():
-        duty = float(stance[:, k].mean())
-        stepping = min(1.0, step_frequency(stance[:, k], dt) / STEPPING)
-        weight[leg] = stepping * 4.0 * duty * (1.0 - duty)
+    weight = {
+        leg: min(1.0, frequency[leg] / STEPPING) * 4.0 * duty[leg] * (1.0 - duty[leg])
+        for leg in legs
+    }
     shares = [
         float(np.mean(stance[:, column[a]] ^ stance[:, column[b]])) * weight[a] * weight[b]
         for a, b in IPSILATERAL_PAIRS + CONTRALATERAL_PAIRS
