@@ -57,8 +57,10 @@ def env_id(world: str) -> str:
 def _worlds() -> tuple[str, ...]:
     """Every registered pybullet world (:mod:`nets.worlds`) with its own id: rail legs and
     hexapods ('hexapod:thesis' is 'hexapod')."""
-    by_id = {env_id(name): name for name in reversed(world_names(physics=True))}
-    return tuple(reversed(by_id.values()))
+    by_id: dict[str, str] = {}
+    for name in world_names(physics=True):
+        by_id.setdefault(env_id(name), name)
+    return tuple(by_id.values())
 
 
 class WorldEnv(gymnasium.Env):
