@@ -101,10 +101,13 @@ class TrialResult:
     tc_amplitude: float = 0.0
     """joint_amplitude of the thorax-coxa (forward-backward) joints alone."""
     paced_distance: float = 0.0
-    """forward_distance discounted for stepping faster than PACE, times
+    """carried_distance discounted for stepping faster than PACE, times
     ``min(1, (PACE / step_frequency)^2)``, or slower than SLOWEST_PACE, times
     ``step_frequency / SLOWEST_PACE`` (no steps: nothing). Quick twitches of the joints, and
-    a foot shaken on the ground, make distance too; this pays only for walking."""
+    a foot shaken on the ground, make distance too; this pays only for walking while the
+    body is carried. On the rail at its default stop the body never sinks below its
+    standing height, so there it is the forward distance; with a lower stop
+    (``rail_clearance`` < 0) a leg earns it only by holding the body up in stance."""
     alternation: float = 0.0
     """Share of the time neighbouring legs are in opposite phases (:func:`sim.gait.alternation`;
     0 for a single leg)."""
@@ -352,7 +355,7 @@ def _gait_terms(
     )
     result.stride_length = result.forward_distance / steps_per_leg if steps_per_leg else 0.0
     pace = pace_factor(result.step_frequency)
-    result.paced_distance = result.forward_distance * pace
+    result.paced_distance = result.carried_distance * pace
     result.alternation = result.gait.alternation or 0.0
     if len(angles):
         used = (angles.max(axis=0) - angles.min(axis=0)) / (world.joint_high - world.joint_low)

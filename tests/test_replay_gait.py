@@ -90,6 +90,8 @@ def test_the_rail_fore_leg_quick_steps_are_counted():
     assert result.stride_length > 0
     # twice the walking pace: paced_distance pays (1.2 / 2)^2 of the distance
     pace = (1.2 / result.step_frequency) ** 2
+    # the rail's stop holds the body up: all of its distance is carried
+    assert result.carried_distance == pytest.approx(result.forward_distance)
     assert result.paced_distance == pytest.approx(result.forward_distance * pace)
     assert result.paced_distance < 0.5 * result.forward_distance
 
@@ -100,7 +102,8 @@ def test_a_leg_stepping_at_a_walking_pace_keeps_its_whole_distance():
 
     result = run_trial(seed_net("stick-insect"), "rail:hind", "flat", 200, seed=0)
     assert 0 < result.step_frequency <= 1.2
-    assert result.paced_distance == result.forward_distance > 0
+    assert result.forward_distance > 0
+    assert result.paced_distance == pytest.approx(result.forward_distance, rel=1e-9)
 
 
 def test_distance_made_without_steps_is_not_paid_as_walking():
@@ -117,3 +120,18 @@ def test_distance_made_without_steps_is_not_paid_as_walking():
         result.forward_distance * result.step_frequency / SLOWEST_PACE
     )
     assert pace_factor(0.0) == 0.0 and pace_factor(0.8) == 1.0 and pace_factor(2.4) == 0.25
+
+
+def test_on_a_lowered_rail_distance_counts_only_while_the_leg_holds_the_body_up():
+    """With the rail's stop 3 cm below standing height a leg that walks without pressing
+    its body up drags it low: paced_distance pays the carried distance, not all of it."""
+    from nets import load_net
+    from sim import run_trial
+    from sim.world import shared_world
+
+    net = load_net(DATA.parents[1] / "configs" / "nets" / "hind.yaml")
+    high = run_trial(net, "rail:hind", "flat", 200, seed=0)
+    low = run_trial(net, shared_world("rail:hind", rail_clearance=-0.03), "flat", 200, seed=0)
+    assert high.support == 1.0 and high.paced_distance == pytest.approx(high.forward_distance)
+    assert low.support < 0.75
+    assert 0 < low.paced_distance < 0.8 * low.forward_distance
