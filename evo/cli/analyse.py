@@ -13,6 +13,7 @@ import numpy as np
 from analysis.bench import parse_settings
 from analysis.parameters import Axis, Variation, bias, held, seed_parameter, weight
 from evo.cli.args import (
+    add_input_argument,
     add_length_arguments,
     add_net_argument,
     add_world_argument,
@@ -76,7 +77,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "dynamics", help="fixed point, period and transient under constant inputs"
     )
     add_net_argument(dynamics)
-    _addinput_settings(dynamics)
+    _add_attractor_arguments(dynamics)
     dynamics.add_argument("--json", action="store_true", help="print one JSON object")
     dynamics.set_defaults(func=cmd_dynamics)
 
@@ -97,7 +98,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         metavar="ID_OR_LABEL",
         help="neuron whose output range is reported",
     )
-    _addinput_settings(scan)
+    _add_attractor_arguments(scan)
     scan.add_argument("--plot", metavar="PNG", help="draw the scan into this file")
     scan.add_argument(
         "--measure",
@@ -111,15 +112,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     lesion = commands.add_parser(
         "lesion", help="one simulated trial per single lesion, ranked by effect on fitness"
     )
-    add_net_argument(lesion)
-    _add_trial_arguments(lesion)
-    lesion.add_argument(
-        "--remove",
-        action="append",
-        default=[],
-        metavar="SYNAPSE_OR_NEURON",
-        help="a lesion to try: SOURCE->TARGET[@DELAY] or NEURON (repeatable)",
-    )
+    _add_net_and_trial_arguments(lesion)
+    _add_remove_argument(lesion, "a lesion to try: SOURCE->TARGET[@DELAY] or NEURON (repeatable)")
     lesion.add_argument("--all-synapses", action="store_true", help="try every synapse")
     lesion.add_argument("--all-neurons", action="store_true", help="try every neuron")
     lesion.add_argument(
@@ -133,8 +127,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     stimulate = commands.add_parser(
         "stimulate", help="a simulated trial with clamped neurons (and lesions) vs intact"
     )
-    add_net_argument(stimulate)
-    _add_trial_arguments(stimulate)
+    _add_net_and_trial_arguments(stimulate)
     stimulate.add_argument(
         "--clamp",
         action="append",
@@ -142,13 +135,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         metavar="NEURON=VALUE[@START:END]",
         help="hold a neuron's output from step START to END (repeatable)",
     )
-    stimulate.add_argument(
-        "--remove",
-        action="append",
-        default=[],
-        metavar="SYNAPSE_OR_NEURON",
-        help="also lesion SOURCE->TARGET[@DELAY] or NEURON (repeatable)",
-    )
+    _add_remove_argument(stimulate, "also lesion SOURCE->TARGET[@DELAY] or NEURON (repeatable)")
     stimulate.add_argument("--plot", metavar="PNG", help="traces of the manipulated trial")
     stimulate.add_argument("--json", action="store_true", help="print one JSON object")
     stimulate.set_defaults(func=cmd_stimulate)
@@ -179,14 +166,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     mechanism.set_defaults(func=cmd_mechanism)
 
 
-def _addinput_settings(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument(
-        "--input",
-        action="append",
-        default=[],
-        metavar="ID_OR_LABEL=VALUE",
-        help="constant value of an input neuron (repeatable; others are 0)",
-    )
+def _add_attractor_arguments(parser: argparse.ArgumentParser) -> None:
+    """The constant inputs and the length of a run to its attractor (dynamics, scan)."""
+    add_input_argument(parser)
     parser.add_argument(
         "--steps",
         type=int,
@@ -201,7 +183,9 @@ def _addinput_settings(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def _add_trial_arguments(parser: argparse.ArgumentParser) -> None:
+def _add_net_and_trial_arguments(parser: argparse.ArgumentParser) -> None:
+    """The NET and the trial it is tried in (read by :func:`_net_and_trial`)."""
+    add_net_argument(parser)
     add_world_argument(parser, "the one the net records, else rail:hind", physics=True)
     parser.add_argument("--scenario", default="flat", help="scenario (default flat)")
     add_length_arguments(parser, steps=500)
@@ -212,6 +196,13 @@ def _add_trial_arguments(parser: argparse.ArgumentParser) -> None:
         default=1,
         help="trials, seeds SEED, SEED+1, ...; intact and manipulated nets on the same ones, "
         "with a 95 %% interval of the difference (default 1)",
+    )
+
+
+def _add_remove_argument(parser: argparse.ArgumentParser, text: str) -> None:
+    """``--remove``, repeatable: lesions, read by ``analysis.experiments.parse_lesion``."""
+    parser.add_argument(
+        "--remove", action="append", default=[], metavar="SYNAPSE_OR_NEURON", help=text
     )
 
 

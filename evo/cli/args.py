@@ -123,6 +123,17 @@ def add_net_argument(parser: argparse.ArgumentParser, name: str = "net", nargs=N
     )
 
 
+INPUT_HELP = "constant value of an input neuron (repeatable; others are 0)"
+
+
+def add_input_argument(parser: argparse.ArgumentParser, text: str = INPUT_HELP) -> None:
+    """``--input ID_OR_LABEL=VALUE``, repeatable: constant input values (read them with
+    :func:`input_settings`)."""
+    parser.add_argument(
+        "--input", action="append", default=[], metavar="ID_OR_LABEL=VALUE", help=text
+    )
+
+
 def input_settings(net: Net, pairs: list[str]) -> dict[str, float]:
     """``--input ID_OR_LABEL=VALUE`` strings as constant input values, inputs only."""
     settings = parse_settings(pairs, "--input")

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.net_layout import GROUPINGS
-from evo.cli.args import add_net_argument, input_settings
+from evo.cli.args import add_input_argument, add_net_argument, input_settings
 from nets.errors import InputError
 from nets.model import Net
 from nets.netfile import check_net_text, dumps_net, save_net
@@ -33,13 +33,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     run = net_commands.add_parser("run", help="run a net without a simulator, constant inputs")
     add_net_argument(run)
     run.add_argument("--steps", type=int, default=20, help="net updates (default 20)")
-    run.add_argument(
-        "--input",
-        action="append",
-        default=[],
-        metavar="ID_OR_LABEL=VALUE",
-        help="constant value of an input neuron (repeatable; others are 0)",
-    )
+    add_input_argument(run)
     run.add_argument("--json", action="store_true", help="print one JSON object")
     run.set_defaults(func=cmd_run)
 
@@ -193,13 +187,7 @@ def register_draw(net_subparsers: argparse._SubParsersAction) -> None:
         "neurons .npy; without it the net runs --steps updates from reset under --input",
     )
     draw.add_argument("--steps", type=int, default=60, help="updates for --gif (default 60)")
-    draw.add_argument(
-        "--input",
-        action="append",
-        default=[],
-        metavar="ID_OR_LABEL=VALUE",
-        help="constant input value for --gif (repeatable; others are 0)",
-    )
+    add_input_argument(draw, "constant input value for --gif (repeatable; others are 0)")
     draw.add_argument("--fps", type=int, default=10, help="GIF frames per second (default 10)")
     draw.set_defaults(func=cmd_draw)
 
