@@ -21,6 +21,7 @@ protected false). ``from``/``to`` take an id or a unique label. Floats are writt
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -162,24 +163,54 @@ def check_net_text(
     return net, []
 
 
-def _read_neurons(data: dict, problem) -> tuple[list[Neuron], list[int | None]]:
-    raw = data.get("neurons")
+_SECTIONS = {
+    # list: (required, an example entry, the keys an entry may have)
+    "neurons": (True, "{id: 1, role: input}", NEURON_KEYS),
+    "synapses": (False, "{from: 1, to: 5, weight: 0.5}", SYNAPSE_KEYS),
+}
+
+
+def _entries(data: dict, section: str, problem) -> Iterator[tuple[dict, int | None, str]]:
+    """The entries of the list ``section`` (``neurons``, ``synapses``) that are mappings
+    with known keys, each with its line and key; a problem reported for every other one,
+    and for a list that is no list (or missing, if required)."""
+    required, example, allowed = _SECTIONS[section]
+    raw = data.get(section)
     if raw is None:
-        problem("missing 'neurons' list", 1, "neurons")
-        return [], []
+        if required:
+            problem(f"missing '{section}' list", 1, section)
+        return
     if not isinstance(raw, list):
-        problem("expected a list of neurons", line_of(data, "neurons"), "neurons")
-        return [], []
-    neurons: list[Neuron] = []
-    lines: list[int | None] = []
+        problem(f"expected a list of {section}", line_of(data, section), section)
+        return
     for index, item in enumerate(raw):
         line = line_of(raw, index)
-        key = f"neurons[{index}]"
+        key = f"{section}[{index}]"
         if not isinstance(item, dict):
-            problem("expected a mapping like {id: 1, role: input}", line, key)
-            continue
-        if not _known_keys(item, NEURON_KEYS, line, key, problem):
-            continue
+            problem(f"expected a mapping like {example}", line, key)
+        elif _known_keys(item, allowed, line, key, problem):
+            yield item, line, key
+
+
+def _converted(item: dict, converters: dict, line, key, problem) -> tuple[dict[str, Any], bool]:
+    """The item's values that ``converters`` (name -> function) read, and whether all of
+    them were good (a problem reported for each bad one)."""
+    values: dict[str, Any] = {}
+    ok = True
+    for name, convert in converters.items():
+        if name in item:
+            try:
+                values[name] = convert(item[name])
+            except ValueError as err:
+                problem(f"{name}: {err}", line, key)
+                ok = False
+    return values, ok
+
+
+def _read_neurons(data: dict, problem) -> tuple[list[Neuron], list[int | None]]:
+    neurons: list[Neuron] = []
+    lines: list[int | None] = []
+    for item, line, key in _entries(data, "neurons", problem):
         if "id" not in item:
             problem("missing 'id'", line, key)
             continue
@@ -197,16 +228,7 @@ def _read_neurons(data: dict, problem) -> tuple[list[Neuron], list[int | None]]:
         if bad:
             problem(f"{bad[0]}: expected text, got {item[bad[0]]!r}", line, key)
             continue
-        fields = {"bias": _number, "protected": _flag}
-        values: dict[str, Any] = {}
-        ok = True
-        for name, convert in fields.items():
-            if name in item:
-                try:
-                    values[name] = convert(item[name])
-                except ValueError as err:
-                    problem(f"{name}: {err}", line, key)
-                    ok = False
+        values, ok = _converted(item, {"bias": _number, "protected": _flag}, line, key, problem)
         if not ok:
             continue
         label = item.get("label", "")
@@ -225,22 +247,9 @@ def _read_neurons(data: dict, problem) -> tuple[list[Neuron], list[int | None]]:
 
 
 def _read_synapses(data: dict, labels: dict[str, list[int]], problem):
-    raw = data.get("synapses", [])
-    if raw is None:
-        raw = []
-    if not isinstance(raw, list):
-        problem("expected a list of synapses", line_of(data, "synapses"), "synapses")
-        return [], []
     synapses: list[Synapse] = []
     lines: list[int | None] = []
-    for index, item in enumerate(raw):
-        line = line_of(raw, index)
-        key = f"synapses[{index}]"
-        if not isinstance(item, dict):
-            problem("expected a mapping like {from: 1, to: 5, weight: 0.5}", line, key)
-            continue
-        if not _known_keys(item, SYNAPSE_KEYS, line, key, problem):
-            continue
+    for item, line, key in _entries(data, "synapses", problem):
         missing = [k for k in ("from", "to", "weight") if k not in item]
         if missing:
             problem(f"missing {', '.join(repr(k) for k in missing)}", line, key)
@@ -267,13 +276,8 @@ def _read_synapses(data: dict, labels: dict[str, list[int]], problem):
                 ends.append(ref)
             else:
                 problem(f"{end}: expected a neuron id or label, got {ref!r}", line, key)
-        values: dict[str, Any] = {}
-        for name, convert in (("weight", _number), ("delay", _delay), ("protected", _flag)):
-            if name in item:
-                try:
-                    values[name] = convert(item[name])
-                except ValueError as err:
-                    problem(f"{name}: {err}", line, key)
+        converters = {"weight": _number, "delay": _delay, "protected": _flag}
+        values, _ = _converted(item, converters, line, key, problem)
         if len(ends) == 2:
             # kept even when a value was bad, so structural checks still report its ends
             values.setdefault("weight", 0.0)
