@@ -60,7 +60,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -109,15 +109,7 @@ class BodyLoop:
         return self.width_steps is not None and self.width_steps > BODY_LOOP_STEPS
 
     def as_dict(self) -> dict[str, Any]:
-        return {
-            "motor": self.motor,
-            "sensor": self.sensor,
-            "switch_up": self.switch_up,
-            "switch_down": self.switch_down,
-            "travel": self.travel,
-            "width_steps": self.width_steps,
-            "is_loop": self.is_loop,
-        }
+        return _fields_dict(self, is_loop=self.is_loop)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -136,13 +128,7 @@ class OpenLoop:
     oscillates: bool
 
     def as_dict(self) -> dict[str, Any]:
-        return {
-            "condition": self.condition,
-            "kind": self.kind,
-            "period": self.period,
-            "amplitude": self.amplitude,
-            "oscillates": self.oscillates,
-        }
+        return _fields_dict(self)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -166,17 +152,7 @@ class ClosedLoop:
     failed: bool
 
     def as_dict(self) -> dict[str, Any]:
-        return {
-            "reference": self.reference,
-            "period": self.period,
-            "period_seconds": self.period_seconds,
-            "step_frequency": self.step_frequency,
-            "touchdowns_per_cycle": self.touchdowns_per_cycle,
-            "forward_distance": self.forward_distance,
-            "phases": dict(self.phases),
-            "coherence": dict(self.coherence),
-            "failed": self.failed,
-        }
+        return _fields_dict(self)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -205,17 +181,7 @@ class HysteresisElement:
         return self.width is not None and self.width > 0
 
     def as_dict(self) -> dict[str, Any]:
-        return {
-            "neuron": self.neuron,
-            "self_weight": self.self_weight,
-            "gain": self.gain,
-            "switch_up": self.switch_up,
-            "switch_down": self.switch_down,
-            "width": self.width,
-            "trial_low": self.trial_low,
-            "trial_high": self.trial_high,
-            "used": self.used,
-        }
+        return _fields_dict(self)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -234,16 +200,7 @@ class SensorEffect:
     """Lesioned trials that failed (physics blow-up)."""
 
     def as_dict(self) -> dict[str, Any]:
-        return {
-            "sensor": self.sensor,
-            "neurons": list(self.neurons),
-            "distance_change": self.distance_change,
-            "distance_interval": _pair(self.distance_interval),
-            "frequency_change": self.frequency_change,
-            "frequency_interval": _pair(self.frequency_interval),
-            "depends": self.depends,
-            "failed": self.failed,
-        }
+        return _fields_dict(self)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -766,20 +723,7 @@ class Summary:
     synapses: tuple[float, int, int]
 
     def as_dict(self) -> dict[str, Any]:
-        return {
-            "nets": self.nets,
-            "open_loop": dict(self.open_loop),
-            "with_element": self.with_element,
-            "using_element": self.using_element,
-            "with_element_in_trial": self.with_element_in_trial,
-            "with_body_loop": self.with_body_loop,
-            "holding_hysteresis": self.holding_hysteresis,
-            "stepping": self.stepping,
-            "closed_loop": self.closed_loop,
-            "sensor_dependent": self.sensor_dependent,
-            "hidden": list(self.hidden),
-            "synapses": list(self.synapses),
-        }
+        return _fields_dict(self)
 
 
 def summarise(mechanisms: Sequence[Mechanism]) -> Summary:
@@ -959,8 +903,16 @@ def _spread(values: Sequence[int]) -> tuple[float, int, int]:
     return float(np.median(values)), int(min(values)), int(max(values))
 
 
-def _pair(interval: tuple[float, float] | None) -> list[float] | None:
-    return None if interval is None else [interval[0], interval[1]]
+def _fields_dict(record: Any, **extra: Any) -> dict[str, Any]:
+    """A result record as JSON-ready plain data: its fields in order (mappings as dicts,
+    tuples as lists), then ``extra``."""
+
+    def plain(value: Any) -> Any:
+        if isinstance(value, Mapping):
+            return dict(value)
+        return list(value) if isinstance(value, tuple) else value
+
+    return {f.name: plain(getattr(record, f.name)) for f in fields(record)} | extra
 
 
 def _steps(period: float | None) -> str:
