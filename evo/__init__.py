@@ -12,8 +12,7 @@ Public API (imported lazily, so ``ens3`` starts fast)::
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from nets.lazy import lazy_exports
 
 _EXPORTS = {
     "evolve": "evo.api",
@@ -29,9 +28,4 @@ _EXPORTS = {
     "reference_table": "evo.options",
 }
 __all__ = sorted(_EXPORTS)
-
-
-def __getattr__(name: str) -> Any:
-    if name in _EXPORTS:
-        return getattr(importlib.import_module(_EXPORTS[name]), name)
-    raise AttributeError(f"module 'evo' has no attribute {name!r}")
+__getattr__ = lazy_exports(__name__, _EXPORTS)

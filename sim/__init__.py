@@ -6,8 +6,7 @@ not load pybullet.
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from nets.lazy import lazy_exports
 
 _EXPORTS = {
     "TrialResult": "sim.executor",
@@ -26,10 +25,4 @@ _EXPORTS = {
 }
 
 __all__ = sorted(_EXPORTS)
-
-
-def __getattr__(name: str) -> Any:
-    module = _EXPORTS.get(name)
-    if module is None:
-        raise AttributeError(f"module 'sim' has no attribute {name!r}")
-    return getattr(importlib.import_module(module), name)
+__getattr__ = lazy_exports(__name__, _EXPORTS)
