@@ -19,7 +19,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from evo.config import RunConfig
-from evo.seed_refs import resolve_refs
+from evo.seed_refs import check_net_exists, config_entry, resolve_refs
 from evo.variation import SynapseRule
 from nets import Net, resolve_net
 from nets.connector import (
@@ -31,7 +31,6 @@ from nets.connector import (
 )
 from nets.errors import InputError
 from nets.interface import HEXAPOD_LEGS, hexapod_motors, hexapod_sensors
-from nets.resolve import SEED_PREFIX
 from nets.worlds import interface_for
 
 LEG_POPULATIONS = ("fore", "middle", "hind")
@@ -91,9 +90,8 @@ def check_hexapod_world(config: RunConfig, *, file: str | Path) -> None:
 def check_coupling(ref: str, params: dict, mode: str, file: str | Path, index: int) -> Net:
     """Load one coupling seed net and check its layout and synapses against ``mode``."""
     key = f"coevolution.coupling[{index}]"
-    try:
-        if not ref.startswith(SEED_PREFIX) and not Path(ref).exists():
-            raise InputError(f"net file {ref} not found; expected a net file or seed:NAME")
+    with config_entry(file, key):
+        check_net_exists(ref)
         net = resolve_net(ref, params)
         layout = coupling_net()
         expected = [(n.role, n.label) for n in layout.neurons]
@@ -105,13 +103,6 @@ def check_coupling(ref: str, params: dict, mode: str, file: str | Path, index: i
                 f"{layout.outputs[-1].label}) and no hidden neurons"
             )
         coupling_links(net, mode)
-    except InputError as err:
-        raise InputError(
-            err.message,
-            file=err.file or file,
-            line=err.line,
-            key=key if err.file is None else err.key,
-        ) from None
     return net
 
 
