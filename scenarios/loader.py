@@ -78,13 +78,7 @@ def parse_scenario(data: Any, file: Path | str = "<scenario>") -> Scenario:
         raise InputError("a scenario file must be a mapping", file=file)
     for key in data:
         if key not in _TOP_KEYS:
-            raise InputError(
-                f"unknown key{suggest(str(key), _TOP_KEYS)}; "
-                f"expected one of {', '.join(_TOP_KEYS)}",
-                file=file,
-                line=line_of(data, key),
-                key=str(key),
-            )
+            raise _unknown("unknown key", key, _TOP_KEYS, file, line_of(data, key), str(key))
     features_data = data.get("features", [])
     if features_data is None:
         features_data = []
@@ -98,8 +92,8 @@ def parse_scenario(data: Any, file: Path | str = "<scenario>") -> Scenario:
         )
         for i, item in enumerate(features_data)
     )
-    friction = _param(data.get("friction", 1.0), file, line_of(data, "friction"), "friction")
-    _check_range(friction, PARAM_RANGES["friction"], file, line_of(data, "friction"), "friction")
+    at = line_of(data, "friction")
+    friction = _param(data.get("friction", 1.0), PARAM_RANGES["friction"], file, at, "friction")
     return Scenario(
         name=str(data.get("name", Path(str(file)).stem)),
         description=str(data.get("description", "")),
@@ -116,31 +110,17 @@ def _feature(item: Any, file: Path | str, line: int | None, index: int) -> Featu
         raise InputError("expected a mapping with a 'type'", file=file, line=line, key=where)
     kind = item["type"]
     if kind not in FEATURE_PARAMS:
-        kinds = tuple(FEATURE_PARAMS)
-        raise InputError(
-            f"unknown feature type {kind!r}{suggest(str(kind), kinds)}; "
-            f"expected one of {', '.join(kinds)}",
-            file=file,
-            line=line_of(item, "type"),
-            key=f"{where}.type",
-        )
+        what, kinds = f"unknown feature type {kind!r}", tuple(FEATURE_PARAMS)
+        raise _unknown(what, kind, kinds, file, line_of(item, "type"), f"{where}.type")
     allowed = tuple(FEATURE_PARAMS[kind]) + OPTIONAL_PARAMS.get(kind, ())
     params: dict[str, Param] = {}
     for key, value in item.items():
         if key == "type":
             continue
+        at, dotted = line_of(item, key), f"{where}.{key}"
         if key not in allowed:
-            raise InputError(
-                f"unknown parameter of {kind}{suggest(str(key), allowed)}; "
-                f"expected one of {', '.join(allowed)}",
-                file=file,
-                line=line_of(item, key),
-                key=f"{where}.{key}",
-            )
-        params[key] = _param(value, file, line_of(item, key), f"{where}.{key}")
-        _check_range(
-            params[key], param_range(str(kind), key), file, line_of(item, key), f"{where}.{key}"
-        )
+            raise _unknown(f"unknown parameter of {kind}", key, allowed, file, at, dotted)
+        params[key] = _param(value, param_range(str(kind), key), file, at, dotted)
     if kind == "rough":
         size = {k: params.get(k, FEATURE_PARAMS["rough"][k]) for k in ("length", "width", "cell")}
         if all(isinstance(v, (int, float)) for v in size.values()):
@@ -154,6 +134,18 @@ def _feature(item: Any, file: Path | str, line: int | None, index: int) -> Featu
                     key=f"{where}.cell",
                 )
     return Feature(kind=str(kind), params=params)
+
+
+def _unknown(
+    what: str, name: Any, allowed: tuple[str, ...], file, line: int | None, key: str
+) -> InputError:
+    """'<what> (did you mean X?); expected one of ...' for a name not in ``allowed``."""
+    return InputError(
+        f"{what}{suggest(str(name), allowed)}; expected one of {', '.join(allowed)}",
+        file=file,
+        line=line,
+        key=key,
+    )
 
 
 def _check_range(value: Param, bounds: tuple[float, float], file, line, key: str) -> None:
@@ -184,7 +176,16 @@ def _number(value: Any, file: Path | str, line: int | None, key: str) -> float:
     return float(value)
 
 
-def _param(value: Any, file: Path | str, line: int | None, key: str) -> Param:
+def _param(
+    value: Any, bounds: tuple[float, float], file: Path | str, line: int | None, key: str
+) -> Param:
+    """A number or a distribution mapping, checked against ``bounds`` (:func:`_check_range`)."""
+    param = _distribution(value, file, line, key)
+    _check_range(param, bounds, file, line, key)
+    return param
+
+
+def _distribution(value: Any, file: Path | str, line: int | None, key: str) -> Param:
     """A number or a distribution mapping."""
     if not isinstance(value, dict):
         return _number(value, file, line, key)
