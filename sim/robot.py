@@ -221,7 +221,7 @@ def build_robot(
     order = sorted(
         range(len(legs)), key=lambda k: not (bone is not None and legs[k].leg_type == "fore")
     )
-    built: dict[int, tuple[int, int, int]] = {}
+    built: dict[int, tuple[int, ...]] = {}
     for k in order:
         spec = legs[k]
         parent, attach = body_parent, leg_attach(morph, spec)
@@ -233,37 +233,19 @@ def build_robot(
         tc_axis = (0.0, 0.0, -1.0) if spec.right else (0.0, 0.0, 1.0)
         up_axis = (0.0, -1.0, 0.0)
         l_tr, l_fe = seg["trochanter"].length, seg["femur"].length
-        j_tc = add(
-            seg["trochanter"].mass,
-            troch,
-            attach,
-            frame,
-            (0.5 * l_tr, 0, 0),
-            parent,
-            p.JOINT_REVOLUTE,
-            tc_axis,
+        chain = (  # segment, shape, its joint in the parent's frame, centre of mass, axis
+            ("trochanter", troch, attach, frame, (0.5 * l_tr, 0, 0), tc_axis),
+            ("femur", femur, (l_tr, 0, 0), identity, (0.5 * l_fe, 0, 0), up_axis),
+            ("tibia", tibia, (l_fe, 0, 0), identity, (0, 0, -0.5 * tibia_height), up_axis),
         )
-        j_ctr = add(
-            seg["femur"].mass,
-            femur,
-            (l_tr, 0, 0),
-            identity,
-            (0.5 * l_fe, 0, 0),
-            j_tc + 1,
-            p.JOINT_REVOLUTE,
-            up_axis,
-        )
-        j_fti = add(
-            seg["tibia"].mass,
-            tibia,
-            (l_fe, 0, 0),
-            identity,
-            (0, 0, -0.5 * tibia_height),
-            j_ctr + 1,
-            p.JOINT_REVOLUTE,
-            up_axis,
-        )
-        built[k] = (j_tc, j_ctr, j_fti)
+        joints = []  # TC, CTr, FTi: each segment hangs on the one before
+        for name, shape, position, orientation, centre, axis in chain:
+            mass = seg[name].mass
+            joints.append(
+                add(mass, shape, position, orientation, centre, parent, p.JOINT_REVOLUTE, axis)
+            )
+            parent = joints[-1] + 1
+        built[k] = tuple(joints)
     leg_joints = [joint for k in range(len(legs)) for joint in built[k]]
     feet = [built[k][2] for k in range(len(legs))]
 
