@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from evo.streams import Stream
-from evo.tasks import task_for
+from evo.tasks import option_items, task_for
 from nets import Net
 from nets.errors import InputError
 
@@ -86,36 +86,67 @@ class TrialJob:
     """World settings as sorted (name, value) pairs (hashable: the worker's task cache key)."""
 
 
+@dataclass(frozen=True, kw_only=True)
+class TrialSettings:
+    """What every trial of one evaluation shares: world, scenarios, lengths, noise.
+
+    Built once from a run config (:meth:`of`) or from a command's options, and handed to
+    :func:`trial_jobs`, so no caller spells the block out again."""
+
+    world: str
+    scenarios: tuple[str, ...]
+    """Every net runs ``trials`` trials in each of these (in this order)."""
+    trials: int
+    steps: int
+    """Counted net updates per trial, after the warm-up."""
+    warmup: int
+    noise: float
+    world_options: tuple[tuple[str, Any], ...] = ()
+    """World settings as sorted (name, value) pairs (:func:`evo.tasks.option_items`)."""
+
+    @classmethod
+    def of(cls, config: Any) -> TrialSettings:
+        """The trial settings of a run config (``config``: a :class:`~evo.config.RunConfig`
+        resolved for one generation, see :meth:`~evo.config.RunConfig.at`)."""
+        return cls(
+            world=config.world,
+            scenarios=tuple(config.scenarios),
+            trials=config.trials,
+            steps=config.steps,
+            warmup=config.warmup,
+            noise=config.noise,
+            world_options=option_items(config.world_options),
+        )
+
+    @property
+    def per_net(self) -> int:
+        """Trials one net costs: scenarios x trials."""
+        return len(self.scenarios) * self.trials
+
+
 def trial_jobs(
     nets: Sequence[tuple[int, Net]],
-    *,
-    world: str,
-    scenarios: Sequence[str],
-    trials: int,
-    steps: int,
-    warmup: int,
-    noise: float,
+    settings: TrialSettings,
     seed_of: Callable[[int, int, int], int],
-    world_options: tuple[tuple[str, Any], ...] = (),
 ) -> list[TrialJob]:
     """Every trial of ``(individual, net)`` pairs: nets x scenarios x trials, in that order,
     each seeded by ``seed_of(individual, scenario index, trial)``."""
     return [
         TrialJob(
             individual=individual,
-            world=world,
+            world=settings.world,
             net=net,
             scenario=scenario,
             trial=trial,
-            steps=steps,
-            warmup=warmup,
-            noise=noise,
+            steps=settings.steps,
+            warmup=settings.warmup,
+            noise=settings.noise,
             seed=seed_of(individual, s, trial),
-            world_options=world_options,
+            world_options=settings.world_options,
         )
         for individual, net in nets
-        for s, scenario in enumerate(scenarios)
-        for trial in range(trials)
+        for s, scenario in enumerate(settings.scenarios)
+        for trial in range(settings.trials)
     ]
 
 

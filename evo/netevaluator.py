@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from evo.evaluate import Evaluator, trial_jobs
+from evo.evaluate import Evaluator, TrialSettings, trial_jobs
 from evo.streams import Stream
 from evo.tasks import (
     check_fitness_terms,
@@ -127,16 +127,19 @@ def evaluate_nets(
     weights = dict(weights or task_terms(world)[1])
     check_fitness_terms(world, weights)
     net_names = list(nets)
-    jobs_list = trial_jobs(
-        [(k, nets[name]) for k, name in enumerate(net_names)],
+    settings = TrialSettings(
         world=world,
         scenarios=names,
         trials=repeats,
         steps=steps,
         warmup=warmup,
         noise=noise,
-        seed_of=lambda k, s, r: evaluation_seed(seed, s, r),
         world_options=option_items(world_options or {}),
+    )
+    jobs_list = trial_jobs(
+        [(k, nets[name]) for k, name in enumerate(net_names)],
+        settings,
+        lambda k, s, r: evaluation_seed(seed, s, r),
     )
     results: dict[tuple[int, str], list] = {}
     with Evaluator(jobs=jobs, backend=backend, scheduler=scheduler) as evaluator:

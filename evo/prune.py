@@ -33,11 +33,11 @@ with it on the trials of that net's last evaluation (``prune`` config section) a
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
 from typing import Any
 
-from evo.evaluate import Evaluator, TrialReport, fitness_of, trial_jobs, trial_seed
+from evo.evaluate import Evaluator, TrialReport, TrialSettings, fitness_of, trial_jobs, trial_seed
 from nets import Net
 from nets.edit import remove_neurons
 
@@ -214,35 +214,24 @@ class _Pruner:
 
 def trial_scorer(
     evaluator: Evaluator,
+    settings: TrialSettings,
     *,
-    world: str,
-    scenarios: Sequence[str],
-    steps: int,
-    warmup: int,
-    trials: int,
-    noise: float,
     weights: Mapping[str, float],
     seed: int,
     generation: int,
     individual: int,
-    world_options: tuple[tuple[str, Any], ...] = (),
     on_score: Callable[[Net, float], None] | None = None,
 ) -> Score:
     """Score nets on the trials of (``seed``, ``generation``, ``individual``): the raw
-    fitness (no size costs) over ``scenarios`` x ``trials``, as the run loop computes it.
-    ``on_score(net, fitness)`` is called after each scoring (e.g. to charge a budget)."""
+    fitness (no size costs) over the scenarios x trials of ``settings``, as the run loop
+    computes it. ``on_score(net, fitness)`` is called after each scoring (e.g. to charge a
+    budget)."""
 
     def score(net: Net) -> float:
         jobs = trial_jobs(
             [(individual, net)],
-            world=world,
-            scenarios=scenarios,
-            trials=trials,
-            steps=steps,
-            warmup=warmup,
-            noise=noise,
-            seed_of=lambda i, s, trial: trial_seed(seed, generation, i, s, trial),
-            world_options=world_options,
+            settings,
+            lambda i, s, trial: trial_seed(seed, generation, i, s, trial),
         )
         reports: list[TrialReport] = list(evaluator.run(jobs))
         value, _, _ = fitness_of(reports, weights)
@@ -263,22 +252,15 @@ def config_scorer(
     """:func:`trial_scorer` with a run config's world, scenarios, lengths, noise, seed and
     fitness weights (``config``: an :class:`~evo.config.RunConfig`), as they were in
     ``generation``: scheduled weights, lengths and noise take that generation's values."""
-    from evo.tasks import option_items, weights_of
+    from evo.tasks import weights_of
 
     config = config.at(generation)
-
     return trial_scorer(
         evaluator,
-        world=config.world,
-        scenarios=config.scenarios,
-        steps=config.steps,
-        warmup=config.warmup,
-        trials=config.trials,
-        noise=config.noise,
+        TrialSettings.of(config),
         weights=weights_of(config),
         seed=config.seed,
         generation=generation,
         individual=individual,
-        world_options=option_items(config.world_options),
         on_score=on_score,
     )

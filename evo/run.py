@@ -26,13 +26,21 @@ import numpy as np
 
 from evo.config import RunConfig
 from evo.control import apply_control, changes, control_text
-from evo.evaluate import Evaluator, TrialJob, TrialReport, fitness_of, trial_jobs, trial_seed
+from evo.evaluate import (
+    Evaluator,
+    TrialJob,
+    TrialReport,
+    TrialSettings,
+    fitness_of,
+    trial_jobs,
+    trial_seed,
+)
 from evo.islands import breed, island_best, on_islands
 from evo.population import Individual, initial_population
 from evo.prune import PruneResult, config_scorer, prune_net
 from evo.setup import Prepared, check_semantics
 from evo.store import RunState, RunStore
-from evo.tasks import option_items, task_terms, weights_of
+from evo.tasks import task_terms, weights_of
 from nets import Net
 from nets.errors import InputError
 
@@ -60,16 +68,8 @@ def generation_jobs(
     coordinates (the evaluation the loop runs, and the benchmark times)."""
     return trial_jobs(
         [(ind.id, ind.net) for ind in population],
-        world=config.world,
-        scenarios=config.scenarios,
-        trials=config.trials,
-        steps=config.steps,
-        warmup=config.warmup,
-        noise=config.noise,
-        seed_of=lambda individual, s, trial: trial_seed(
-            config.seed, generation, individual, s, trial
-        ),
-        world_options=option_items(config.world_options),
+        TrialSettings.of(config),
+        lambda individual, s, trial: trial_seed(config.seed, generation, individual, s, trial),
     )
 
 

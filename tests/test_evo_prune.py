@@ -10,7 +10,7 @@ from conftest import without_provenance
 
 from evo.api import evolve
 from evo.configfile import parse_config_text
-from evo.evaluate import Evaluator
+from evo.evaluate import Evaluator, TrialSettings
 from evo.prune import max_evaluations, prune_net, trial_scorer
 from nets import load_net, loads_net, save_net, seed_net
 from nets.edit import add_neuron, add_synapse
@@ -24,14 +24,12 @@ def scorer(evaluator, seed=1, calls=None):
         if calls is not None:
             calls.append((net.size, value))
 
+    settings = TrialSettings(
+        world="none", scenarios=SCENARIOS, trials=1, steps=60, warmup=5, noise=0.02
+    )
     return trial_scorer(
         evaluator,
-        world="none",
-        scenarios=SCENARIOS,
-        steps=60,
-        warmup=5,
-        trials=1,
-        noise=0.02,
+        settings,
         weights={"forward_distance": 1.0},
         seed=seed,
         generation=0,

@@ -21,7 +21,14 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from evo.evaluate import Evaluator, TrialReport, fitness_of, trial_jobs, trial_seed
+from evo.evaluate import (
+    Evaluator,
+    TrialReport,
+    TrialSettings,
+    fitness_of,
+    trial_jobs,
+    trial_seed,
+)
 from nets import Net
 
 RETEST_GENERATION = 1_000_000
@@ -50,9 +57,21 @@ class BenchTask:
     """Fitness = sum of weight * term, averaged over scenarios and trials."""
 
     @property
+    def trial_settings(self) -> TrialSettings:
+        """What every trial of the task shares (world, scenarios, lengths, noise)."""
+        return TrialSettings(
+            world=self.world,
+            scenarios=self.scenarios,
+            trials=self.trials,
+            steps=self.steps,
+            warmup=self.warmup,
+            noise=self.noise,
+        )
+
+    @property
     def trials_per_net(self) -> int:
         """Evaluations (trials) one net costs."""
-        return len(self.scenarios) * self.trials
+        return self.trial_settings.per_net
 
 
 TASKS: dict[str, BenchTask] = {
@@ -215,13 +234,8 @@ def evaluate_nets(
     """Fitness of each net (NaN if a trial failed): the one fitness function of the benchmark."""
     jobs = trial_jobs(
         list(zip(ids, nets, strict=True)),
-        world=task.world,
-        scenarios=task.scenarios,
-        trials=task.trials,
-        steps=task.steps,
-        warmup=task.warmup,
-        noise=task.noise,
-        seed_of=lambda individual, s, trial: trial_seed(run_seed, generation, individual, s, trial),
+        task.trial_settings,
+        lambda individual, s, trial: trial_seed(run_seed, generation, individual, s, trial),
     )
     reports: dict[int, list[TrialReport]] = {ids[k]: [] for k in range(len(nets))}
     for report in evaluator.run(jobs):

@@ -44,7 +44,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def prune_command(args: argparse.Namespace) -> int:
-    from evo.evaluate import Evaluator
+    from evo.evaluate import Evaluator, TrialSettings
     from evo.netevaluator import check_nets_for_world, resolve_scenarios
     from evo.prune import prune_net, trial_scorer
     from evo.tasks import check_fitness_terms, check_world, option_items, task_terms
@@ -67,19 +67,17 @@ def prune_command(args: argparse.Namespace) -> int:
     check_fitness_terms(args.world, weights)
     world_options = parse_world_options(args.world_option)
     with Evaluator(args.jobs, args.backend) as evaluator:
-        score = trial_scorer(
-            evaluator,
+        settings = TrialSettings(
             world=args.world,
             scenarios=scenarios,
+            trials=args.trials,
             steps=args.steps,
             warmup=args.warmup,
-            trials=args.trials,
             noise=args.noise,
-            weights=weights,
-            seed=args.seed,
-            generation=0,
-            individual=0,
             world_options=option_items(world_options),
+        )
+        score = trial_scorer(
+            evaluator, settings, weights=weights, seed=args.seed, generation=0, individual=0
         )
         result = prune_net(
             net,
