@@ -18,6 +18,8 @@ from evo.schedule import Schedule, value_at
 from nets.connector import COUPLING_MODES
 
 REEVALUATE_CHOICES = ("always", "average", "never", "elite")
+PARAMETER_OPTIMIZERS = ("ens3", "cma")
+"""Values of ``parameter_phase.optimizer``."""
 
 
 LIMIT = 1.0e6
@@ -39,6 +41,8 @@ MAX_TRIALS = 1000
 """Trials per scenario and individual."""
 MAX_GENERATIONS = 10_000_000
 """Generation limit (and migration interval): a bound that keeps counters exact."""
+MAX_BUDGET = 10**12
+"""Trials of a budget: far beyond any run (a trial takes at least about a millisecond)."""
 MAX_TRIAL_TIMEOUT = 86_400
 """Trial timeout, seconds: a day, far beyond the longest trial MAX_STEPS allows."""
 
@@ -186,6 +190,17 @@ class Cost:
     """Charge the costs as shares of the raw fitness's magnitude (0.01: a synapse must buy
     1 % more fitness) instead of as fitness units: early, poor nets then grow almost freely
     and the same costs mean the same on tasks whose fitness scales differ."""
+    start: float = option(0.0, min=0, max=1, live=False, schedulable=False)
+    """With ``budget.trials``: the costs apply only once this share of the budget is used
+    (0: from the start): nets grow freely first, as in the thesis."""
+    plateau: int = option(0, min=0, max=MAX_GENERATIONS, live=False, schedulable=False)
+    """If > 0: the costs (held back by ``start``, or by this alone) switch on once the best
+    raw fitness of the run has not improved for this many generations, whichever comes
+    first."""
+    ramp: bool = option(False, live=False)
+    """With ``budget.trials``: the costs rise linearly from zero at the start to their full
+    value where the structural search ends (before ``parameter_phase`` and the pruning
+    reserve), full from there on; ``start`` and ``plateau`` then do not apply."""
 
     def charged(self, raw: float, size: tuple[int, int]) -> float:
         """The fitness selection sees: ``raw`` less the costs of a net of ``size``
@@ -193,6 +208,13 @@ class Cost:
         hidden, synapses = size
         cost = self.neuron * hidden + self.synapse * synapses
         return float(raw - (abs(raw) * cost if self.relative else cost))
+
+    def scaled(self, factor: float) -> Cost:
+        """These costs times ``factor`` (``ramp``, ``start`` and ``plateau``: 0 while they
+        are off)."""
+        if factor == 1.0:
+            return self
+        return replace(self, neuron=self.neuron * factor, synapse=self.synapse * factor)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -213,6 +235,64 @@ class Prune:
     bulk: bool = option(True)
     """First try removing the weakest half (then quarter, ...) of the synapses at once,
     stopping at the first that is kept: saves evaluations on a large net."""
+    share: float = option(0.0, min=0, max=1, live=False, schedulable=False)
+    """With ``budget.trials`` (instead of ``evaluations``): most of the budget kept back to
+    prune the best net the run recorded (best raw fitness of any evaluation) on the trials
+    that scored it; evolution stops where what is left is what pruning that net can need
+    at most, or this share, whichever is less. The pruned net is the run's result
+    (best-run.yaml, with its own fitness on those trials) and best-pruned.yaml."""
+    before_tuning: bool = option(False, live=False)
+    """With ``parameter_phase.optimizer: cma`` and ``share``: grow, prune, tune. The best
+    net recorded is pruned when the structural search ends (at most ``share`` of the
+    budget, at ``tolerance``) and CMA-ES tunes the pruned net; no pruning at the end unless
+    ``final_share``."""
+    final_share: float = option(0.0, min=0, max=1, live=False, schedulable=False)
+    """With ``before_tuning``: most of the budget kept back to prune the best tuned net once
+    more at the end (as ``share`` does without ``before_tuning``); 0: off."""
+    final_tolerance: float = option(0.0, min=0, max=1, live=False, schedulable=False)
+    """The tolerance of the pruning at the end after ``before_tuning`` (0: only removals
+    that cost the tuned net nothing on its own trials)."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class Budget:
+    """A run's budget of trials: every trial counts (re-evaluations, migrants, restarts,
+    pruning and tuning included)."""
+
+    trials: int | None = option(None, min=1, max=MAX_BUDGET, live=False, schedulable=False)
+    """Trials the run may use; it stops when no further net fits (the last generation is cut
+    to what fits), and ``generations`` may be left out. null: no budget. Needed by the
+    shares of ``cost``, ``parameter_phase`` and ``prune``."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class Restart:
+    after: int = option(0, min=0, max=MAX_GENERATIONS, live=False, schedulable=False)
+    """If > 0: when the best raw fitness since the start (or the last restart) has not
+    improved for this many generations, the population is replaced by a fresh start
+    population (the seeds and varied copies, as generation 0, new ids); the best net seen
+    stays the run's result (best-run.yaml). Single-population runs only; 0: never."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class ParameterPhase:
+    share: float = option(0.0, min=0, max=1, live=False, schedulable=False)
+    """With ``budget.trials``: share of the budget spent last (before the pruning reserve)
+    on weights and biases only: from there on ``mode: parameters`` (optimizer 'ens3') or
+    CMA-ES on the best recorded net (optimizer 'cma'). 0: off."""
+    optimizer: str = option("ens3", choices=PARAMETER_OPTIMIZERS, live=False, schedulable=False)
+    """Who tunes: 'ens3' (the engine in parameters-only mode) or 'cma': CMA-ES (pycma, the
+    optional extra ``compare``) on the weights and biases of the best net recorded, its
+    structure fixed, from its own values; each CMA-ES generation is a run generation."""
+    sigma: float = option(0.0, min=0, max=LIMIT, live=False, schedulable=False)
+    """If > 0: the phase's weight sigma ('ens3'), or CMA-ES's initial step size ('cma', 0:
+    0.3); 0: ``variation.weight.sigma`` unchanged."""
+    sigma_end: float = option(0.0, min=0, max=LIMIT, live=False, schedulable=False)
+    """If > 0 (optimizer 'ens3'): the weight sigma falls geometrically over the phase to
+    this, the bias sigma by the same factor; 0: constant."""
+    merge_islands: bool = option(False, live=False)
+    """With ``population.islands``: one population from the phase's start on, so the tuning
+    goes to the best structures of any island (always so with 'cma')."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -318,6 +398,12 @@ class RunConfig:
     """Co-evolution of fore, middle, hind and coupling populations (hexapod)."""
     prune: Prune = option(factory=Prune)
     """Pruning of the best net after the last generation (single-population runs only)."""
+    budget: Budget = option(factory=Budget)
+    """The run's budget of trials (see docs/evolution.md, search policies)."""
+    restart: Restart = option(factory=Restart)
+    """Fresh start populations for a stalled search."""
+    parameter_phase: ParameterPhase = option(factory=ParameterPhase)
+    """Structure first, then weights and biases only (ENS3 or CMA-ES)."""
 
     def at(self, generation: int) -> RunConfig:
         """This config with every schedule replaced by its value at ``generation``."""

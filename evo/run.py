@@ -21,6 +21,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -36,6 +37,7 @@ from evo.evaluate import (
     trial_seed,
 )
 from evo.islands import breed, island_best, on_islands
+from evo.policies import BREED, RESTART, TUNE, OnEvaluation, Policies, PolicyState, uses_policies
 from evo.population import Individual, initial_population
 from evo.prune import PruneResult, config_scorer, prune_net
 from evo.setup import Prepared, check_semantics
@@ -55,6 +57,8 @@ def start_run(prepared: Prepared, out: str | Path) -> tuple[RunStore, RunState]:
     state = RunState(
         config=prepared.config, base_config=prepared.config, seeds=list(prepared.seeds)
     )
+    if uses_policies(prepared.config):
+        state.policy = PolicyState()
     text = control_text(prepared.config)
     state.control_text = text
     store.create(state, prepared.config_text, text)
@@ -87,11 +91,21 @@ class Evolution:
         *,
         progress: bool = True,
         echo: Callable[[str], None] | None = None,
+        report: bool = True,
+        on_evaluation: OnEvaluation | None = None,
     ) -> None:
         self.store = store
         self.state = state
         self.evaluator = evaluator
         self.progress = progress
+        self.report = report
+        """Whether the run draws fitness.png and replays its best net at the end."""
+        self.policies = (
+            Policies(state, on_evaluation) if getattr(state, "policy", None) is not None else None
+        )
+        """The search policies (budget, cost switch-on, restarts, ...); None: none."""
+        self.latest: dict[int, float] = {}
+        """The last evaluation's raw fitness per evaluated individual (before averaging)."""
         self.echo = echo or (lambda line: print(line, file=sys.stderr, flush=True))
         self.evaluator.log = self.event
         self.terms, _ = task_terms(state.config.world)
@@ -110,9 +124,10 @@ class Evolution:
                 generation = state.generation + 1
                 self.apply_control(generation)
                 limit = state.config.generations
-                if limit is not None and generation >= limit:
+                spent = self.policies is not None and self.policies.spent(generation)
+                if spent or (limit is not None and generation >= limit):
                     state.finished = True
-                    self.event(f"finished after generation {state.generation}")
+                    self.event(f"finished after generation {state.generation}{self._used()}")
                     self.prune_best()
                     self.write_logs()
                     self.store.save_checkpoint(state)
@@ -129,19 +144,39 @@ class Evolution:
         """Make, evaluate and record one generation (then checkpoint)."""
         started = time.perf_counter()
         state = self.state
+        policies = self.policies
+        plan = BREED if policies is None else policies.plan(self, generation)
         config = state.config.at(generation)
-        if generation == 0:
-            population = initial_population(state.seeds, state.config)
+        if policies is not None:
+            config = policies.configure(config)
+        vectors = None
+        if generation == 0 or plan == RESTART:
+            population = initial_population(
+                state.seeds, config, generation=generation, first_id=state.next_id
+            )
             state.next_id = max(ind.id for ind in population) + 1
+        elif plan == TUNE:
+            assert policies is not None
+            population, vectors = policies.tuning_members(generation, state.next_id)
+            state.next_id += len(population)
         else:
             population, state.next_id, migrations = breed(
                 state.population, generation, state.next_id, config
             )
             for migration in migrations:
                 self.event(f"generation {generation}: {migration}")
+        if policies is not None:  # the last generation: only the nets that still fit
+            due = [ind.id for ind in due_for_trials(population, config)]
+            dropped = set(due[policies.fits(due) :])
+            population = [ind for ind in population if ind.id not in dropped]
+        bred = len(population)
         evaluated_at = time.perf_counter()
         population, evaluations = self.evaluate(population, config, generation)
         self.seconds_evaluating += time.perf_counter() - evaluated_at
+        if policies is not None:
+            policies.evaluated(population, self.latest, generation)
+            if vectors is not None and bred == len(vectors):  # not cut short by the budget
+                policies.tell(vectors, population, self.latest)
         state.population = population
         state.generation = generation
         self.record(generation, config, evaluations, time.perf_counter() - started)
@@ -151,7 +186,10 @@ class Evolution:
     # ---- pruning ----------------------------------------------------------------------
     def prune_best(self) -> PruneResult | None:
         """Prune the last generation's best net (``prune`` config section) into
-        best-pruned.yaml; None if pruning is off or there is no best."""
+        best-pruned.yaml; None if pruning is off or there is no best. Under search policies:
+        prune the best net recorded (``prune.share``) and write the run's result."""
+        if self.policies is not None:
+            return self.prune_recorded()
         config = self.state.config.at(self.state.generation)
         if config.prune.evaluations <= 0:
             return None
@@ -186,6 +224,58 @@ class Evolution:
         write_atomic(self.store / "best-pruned.yaml", dumps_net(net))
         self.event(f"best-pruned.yaml: individual {best.id} {pruned.summary()}")
         return pruned
+
+    def prune_recorded(self) -> PruneResult | None:
+        """The pruning that ends a run under search policies (``prune.share``, or
+        ``prune.final_share`` after ``prune.before_tuning``) into best-pruned.yaml, and the
+        run's result into best-run.yaml: the best net any evaluation scored, or the pruned
+        net with its own fitness."""
+        assert self.policies is not None
+        policy = self.policies.state
+        pruned = self.policies.prune_at_end(self)
+        best = policy.best
+        if pruned is not None and best is not None:
+            meta = {
+                "fitness": pruned.fitness,
+                "unpruned_fitness": pruned.reference,
+                "unpruned_size": list(pruned.original_size),
+                "prune_evaluations": pruned.evaluations,
+            }
+            self.write_result("best-pruned.yaml", pruned.net, best.individual, "pruned", meta)
+            self.event(f"best-pruned.yaml: individual {best.individual.id} {pruned.summary()}")
+        if policy.result_net is not None and best is not None:
+            meta = {"fitness": policy.result_fitness, "trials_used": policy.used}
+            self.write_result("best-run.yaml", policy.result_net, best.individual, "result", meta)
+        return pruned
+
+    def write_result(
+        self, name: str, net: Net, ind: Individual, what: str, meta: dict[str, Any]
+    ) -> None:
+        """Write ``net`` (from ``ind``'s line) as the run's file ``name``."""
+        from nets import dumps_net
+        from nets.files import write_atomic
+
+        run, config = self.store.path.name, self.state.config
+        named = replace(
+            net,
+            name=f"{run}-{what}",
+            description=f"{what} of run {run} ({config.world}, seed {config.seed})",
+            meta={
+                **net.meta,
+                "run": run,
+                "config": str(self.store / "config.yaml"),
+                "world": config.world,
+                "individual": ind.id,
+                **meta,
+            },
+        )
+        write_atomic(self.store / name, dumps_net(named))
+
+    def _used(self) -> str:
+        """'; 900 of 900 trials used' under a budget (nothing without)."""
+        if self.policies is None or self.state.config.budget.trials is None:
+            return ""
+        return f"; {self.policies.state.used} of {self.state.config.budget.trials} trials used"
 
     def prune(self, evaluations: int, config: RunConfig) -> tuple[Individual, PruneResult] | None:
         """Prune the population's best net (by fitness) on the trials of its last
@@ -251,6 +341,7 @@ class Evolution:
         self.evaluator.trial_timeout = config.trial_timeout
         self.evaluator.log = lambda message: self.event(f"generation {generation}: {message}")
         reports: dict[int, list[TrialReport]] = {ind.id: [] for ind in due}
+        self.latest = {}
         best = -math.inf
         bar = self._bar(len(jobs), generation)
         per_individual = len(config.scenarios) * config.trials
@@ -275,6 +366,7 @@ class Evolution:
                 evaluated.append(replace(ind, fitness=self.charge(ind.raw_fitness, ind, config)))
                 continue
             raw, terms, error = self._fitness(ind, reports[ind.id], weights, config)
+            self.latest[ind.id] = raw
             if error:
                 self.event(f"generation {generation}: {self.unit} {ind.id} failed: {error}")
                 evaluated.append(
@@ -369,7 +461,7 @@ class Evolution:
             f"  best {row['best_fitness']:9.4g}  mean {row['mean_fitness']:9.4g}"
             f"  hidden/synapses {size:>7}  {seconds:6.1f} s{self._eta(generation, seconds)}"
         )
-        if time.monotonic() - self._last_plot > PLOT_INTERVAL:
+        if self.report and time.monotonic() - self._last_plot > PLOT_INTERVAL:
             self.plot()
 
     def named(self, ind: Individual, generation: int, rank: int = 1) -> Net:
@@ -458,7 +550,7 @@ class Evolution:
 
     def finish(self) -> None:
         """Final plot and replay of the best net (after a limit, a stop or Ctrl-C)."""
-        if not self.state.log_rows:
+        if not self.state.log_rows or not self.report:
             return
         self.plot()
         try:

@@ -14,6 +14,7 @@ from typing import Any
 from evo.coevolution_setup import resolve_populations
 from evo.config import RunConfig
 from evo.configfile import load_config
+from evo.policies import check_policies
 from evo.seed_refs import resolve_refs
 from evo.tasks import (
     check_fitness_terms,
@@ -93,6 +94,7 @@ def check_semantics(config: RunConfig, *, file: str | Path) -> None:
                 key=f"scenarios[{index}]",
             )
     check_fitness_terms(config.world, config.fitness, file=file, key="fitness")
+    check_policies(config, file=file)
 
 
 def resolve_seeds(config: RunConfig, *, file: str | Path) -> list[Net]:

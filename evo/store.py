@@ -154,6 +154,9 @@ class RunState:
     events: list[str] = field(default_factory=list)
     finished: bool = False
     version: int = CHECKPOINT_VERSION
+    policy: Any = None
+    """The search policies' state (:class:`evo.policies.PolicyState`); None for a run
+    without search policies (and for every run directory written before they existed)."""
 
 
 class RunStore:
