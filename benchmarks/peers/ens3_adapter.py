@@ -1,19 +1,14 @@
 """ENS3 through the project's own engine: a run config built in code, :class:`evo.run.Evolution`.
 
-The run lives in a temporary run directory (the engine checkpoints every generation).
-:class:`BudgetedEvolution` changes the engine's loop at the budget only: it evaluates no
-more of a generation than still fits (the last generation may be cut short), hands
-every evaluation to the benchmark's recorder (the engine's raw fitness, without size
-costs, like every other method's), switches the size costs on when
-``cost_start`` / ``cost_plateau`` say so, restarts a stalled population
-(``restart_after``), switches to the engine's parameters-only mode for the last
-``parameter_phase`` of the budget before pruning (or, with ``parameter_optimizer: cma``,
-hands the best net's weights to CMA-ES: a hybrid) and, with ``prune_share``, ends by
-pruning the best net seen (:mod:`evo.prune`) and reporting the pruned net
-(``prune_before_tuning``: prunes before the tuning instead, and with ``final_prune_share``
-once more after it). Whether survivors are evaluated again is the engine's
-``population.reevaluate``, and whether the population is split into islands its
-``population.islands``; every trial run is charged to the budget.
+The benchmark's settings (:class:`Ens3Settings`) map onto run config keys (:func:`run_config`):
+the budget is ``budget.trials``, and the search policies are the engine's own config
+sections (``cost.start`` / ``plateau`` / ``ramp``, ``restart.after``, ``parameter_phase``,
+``prune.share`` ..., see :mod:`evo.policies`), so ``ens3 evolve`` runs any of these methods
+from a YAML file (configs/rail_cost_restart_tune.yaml is ens3-cost-restart-tune). The run
+lives in a temporary run directory; the benchmark's recorder (the engine's raw fitness,
+without size costs, like every other method's, and every trial charged) listens through the
+engine's ``on_evaluation`` callback, and at the end takes the run's result (the best net
+recorded, or the pruned net with its own fitness).
 
 Operator settings are configs/quickstart.yaml's except where a field says otherwise
 (tuned on seeds 101-110, not the table's; compare.md's notes list what was tried); for
@@ -24,7 +19,6 @@ average as on the rail leg.
 
 from __future__ import annotations
 
-import math
 import tempfile
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
@@ -32,25 +26,26 @@ from typing import Any
 
 import numpy as np
 
-from benchmarks.peers.cma_adapter import CmaSearch, FixedNet
 from benchmarks.peers.common import BenchTask, Scorer
 from evo.config import (
+    PARAMETER_OPTIMIZERS,
     BiasChange,
+    Budget,
     Cost,
     DeleteNeuron,
     DeleteSynapse,
     InsertNeuron,
     InsertSynapse,
+    ParameterPhase,
     Population,
+    Prune,
+    Restart,
     RunConfig,
     SeedRef,
     Variation,
     WeightChange,
 )
-from evo.evaluate import TrialReport
-from evo.population import Individual, initial_population
-from evo.prune import PruneResult, max_evaluations
-from evo.run import Evolution, due_for_trials, start_run
+from evo.run import Evolution, start_run
 from evo.schedule import Schedule
 from evo.setup import Prepared, check_semantics
 from evo.streams import Stream
@@ -60,15 +55,6 @@ from nets.worlds import interface_for, seed_world
 
 DIRECT_SEED_STREAM = Stream.DIRECT_SEED
 """SeedSequence word of the 'direct' seed net's weights (apart from the engine's streams)."""
-
-CMA_PHASE_STREAM = Stream.CMA_PHASE
-"""SeedSequence word of the CMA parameter phase's samples (apart from the engine's streams)."""
-
-CMA_PHASE_SIGMA = 0.3
-"""CMA-ES's initial step size in the parameter phase when ``parameter_sigma`` is 0."""
-
-PARAMETER_OPTIMIZERS = ("ens3", "cma")
-"""Values of ``Ens3Settings.parameter_optimizer``."""
 
 CONFIG_SOURCE = "<benchmarks/compare.py>"
 """Stands in for a config file name in the engine's error messages."""
@@ -216,15 +202,6 @@ class Ens3Settings:
         if self.final_prune_share > 0 and not self.prune_before_tuning:
             raise ValueError("final_prune_share needs prune_before_tuning")
 
-    def end_pruning(self) -> tuple[float, float]:
-        """(share of the budget kept back, tolerance) of the pruning that ends the run:
-        ``prune_share`` / ``prune_tolerance``, or with ``prune_before_tuning`` (whose
-        ``prune_share`` goes before the tuning) ``final_prune_share`` /
-        ``final_prune_tolerance``; a share of 0: none."""
-        if self.prune_before_tuning:
-            return self.final_prune_share, self.final_prune_tolerance
-        return self.prune_share, self.prune_tolerance
-
 
 def seed_nets(task: BenchTask, settings: Ens3Settings, seed: int) -> list[Net]:
     """The start net of a run: the empty net, or the empty net wired input -> output."""
@@ -252,8 +229,11 @@ def direct_seed(world: str, sigma: float, seed: int, index: int = 0) -> Net:
     return replace(net, synapses=synapses, name="direct", meta={"seed": "direct"})
 
 
-def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
-    """The ENS3 run config of a benchmark task (what a YAML file would hold)."""
+def run_config(
+    task: BenchTask, settings: Ens3Settings, seed: int, budget: int | None = None
+) -> RunConfig:
+    """The ENS3 run config of a benchmark task with a budget of ``budget`` trials (what a
+    YAML file would hold)."""
     sensors, motors = interface_for(task.world)
     neurons = len(sensors) + len(motors)
     pairs = neurons * len(motors)  # allowed (source, target) pairs of the empty seed
@@ -268,7 +248,31 @@ def run_config(task: BenchTask, settings: Ens3Settings, seed: int) -> RunConfig:
         seed=seed,
         generations=None,
         fitness=dict(task.weights),
-        cost=Cost(neuron=0.0, synapse=0.0) if delayed_costs(settings) else full_costs(settings),
+        cost=Cost(
+            neuron=settings.cost_neuron,
+            synapse=settings.cost_synapse,
+            relative=settings.cost_relative,
+            start=settings.cost_start,
+            plateau=settings.cost_plateau,
+            ramp=settings.cost_ramp,
+        ),
+        budget=Budget(trials=budget),
+        restart=Restart(after=settings.restart_after),
+        parameter_phase=ParameterPhase(
+            share=settings.parameter_phase,
+            optimizer=settings.parameter_optimizer,
+            sigma=settings.parameter_sigma,
+            sigma_end=settings.parameter_sigma_end,
+            merge_islands=settings.merge_islands,
+        ),
+        prune=Prune(
+            tolerance=settings.prune_tolerance,
+            bulk=settings.prune_bulk,
+            share=settings.prune_share,
+            before_tuning=settings.prune_before_tuning,
+            final_share=settings.final_prune_share,
+            final_tolerance=settings.final_prune_tolerance,
+        ),
         population=Population(
             size=population_sizes(settings),
             pressure=settings.pressure,
@@ -308,294 +312,6 @@ def population_sizes(settings: Ens3Settings) -> int | Schedule:
     return settings.population_size
 
 
-def full_costs(settings: Ens3Settings, scale: float = 1.0) -> Cost:
-    """The size costs of ``settings``, times ``scale`` (``cost_ramp``)."""
-    return Cost(
-        neuron=settings.cost_neuron * scale,
-        synapse=settings.cost_synapse * scale,
-        relative=settings.cost_relative,
-    )
-
-
-def parameter_config(config: RunConfig, settings: Ens3Settings) -> RunConfig:
-    """``config`` in the engine's parameters-only mode (see ``parameter_phase``), with the
-    phase's sigmas at its start."""
-    return replace(phase_sigmas(config, settings, 0.0), mode="parameters")
-
-
-def phase_sigmas(config: RunConfig, settings: Ens3Settings, progress: float) -> RunConfig:
-    """``config`` with the parameter phase's sigmas at ``progress`` (0 to 1) of the phase:
-    weight sigma ``parameter_sigma`` (or ``weight_sigma``) and bias sigma ``bias_sigma``,
-    both falling towards ``parameter_sigma_end`` if it is set (constant otherwise)."""
-    start = settings.parameter_sigma or settings.weight_sigma
-    end = settings.parameter_sigma_end or start
-    factor = (end / start) ** progress
-    variation = replace(
-        config.variation,
-        weight=replace(config.variation.weight, sigma=start * factor),
-        bias=replace(config.variation.bias, sigma=settings.bias_sigma * factor),
-    )
-    return replace(config, variation=variation)
-
-
-def delayed_costs(settings: Ens3Settings) -> bool:
-    """Whether the run starts without its size costs (switched on later)."""
-    costs = settings.cost_neuron > 0 or settings.cost_synapse > 0
-    return costs and (settings.cost_start > 0 or settings.cost_plateau > 0 or settings.cost_ramp)
-
-
-class BudgetedEvolution(Evolution):
-    """The engine's loop, evaluating no more than the budget allows and recording each net."""
-
-    def __init__(
-        self,
-        *args: Any,
-        scorer: Scorer,
-        task: BenchTask,
-        settings: Ens3Settings,
-        **kwargs: Any,
-    ) -> None:
-        super().__init__(*args, **kwargs)
-        self.scorer = scorer
-        self.task = task
-        self.settings = settings
-        self.latest: dict[int, float] = {}
-        self.costs_on = not delayed_costs(settings)
-        self.full_budget = self.scorer.budget.limit
-        """The whole budget (run() lowers ``budget.limit`` by pruning's reserve)."""
-        self.parameters_only = False
-        """Whether the parameter phase (``parameter_phase``) has begun."""
-        self.plateau_best = -math.inf
-        self.plateau_since = 0
-        self.restart_best = -math.inf
-        self.restart_since = 0
-        self.restarts = 0
-        self.since_restart = -math.inf
-        """Best raw fitness evaluated since the last restart (or the start)."""
-        self.best: RecordedBest | None = None
-        """The recorder's best net, with the evaluation that scored it."""
-        self.cma: CmaPhase | None = None
-        """The CMA-ES parameter phase, once begun (``parameter_optimizer: cma``)."""
-
-    def evaluate(
-        self, population: list[Individual], config: RunConfig, generation: int
-    ) -> tuple[list[Individual], int]:
-        due = [ind.id for ind in due_for_trials(population, config)]
-        fits = self.scorer.budget.nets_that_fit(len(due), self.task)
-        if fits < len(due):  # the last generation: only those that still fit are evaluated
-            dropped = set(due[fits:])
-            population = [ind for ind in population if ind.id not in dropped]
-            due = due[:fits]
-        self.latest: dict[int, float] = {}
-        evaluated, trials = super().evaluate(population, config, generation)
-        for individual in evaluated:
-            if individual.id in self.latest:
-                # the benchmark's fitness: this evaluation's, without size costs
-                self.scorer.budget.used += self.task.trials_per_net
-                raw = self.latest[individual.id]
-                if math.isfinite(raw):
-                    self.since_restart = max(self.since_restart, raw)
-                if math.isfinite(raw) and raw > self.scorer.recorder.best_fitness:
-                    self.best = RecordedBest(individual, generation, raw)
-                self.scorer.recorder.add(self.scorer.budget.used, individual.net, raw)
-        return evaluated, trials
-
-    def prune_recorded_best(self, tolerance: float) -> PruneResult | None:
-        """Prune the best net recorded with what is left of the budget (see prune_share) at
-        ``tolerance``, and settle the recorder on the pruned net."""
-        if self.best is None:
-            return None
-        best = self.best
-        budget, task, recorder = self.scorer.budget, self.task, self.scorer.recorder
-
-        def charge(net: Net, fitness: float) -> None:
-            budget.used += task.trials_per_net
-            recorder.add(budget.used, net, fitness)
-
-        result = self.prune_on(
-            best.individual,
-            best.generation,
-            best.fitness,
-            budget.nets_that_fit(budget.remaining, task),
-            tolerance=tolerance,
-            bulk=self.settings.prune_bulk,
-            on_score=charge,
-        )
-        recorder.settle(result.net, result.fitness)
-        return result
-
-    def _fitness(
-        self,
-        ind: Individual,
-        reports: list[TrialReport],
-        weights: dict[str, float],
-        config: RunConfig,
-    ) -> tuple[float, dict[str, float], str | None]:
-        """The engine's raw fitness of one evaluation, noted for the recorder."""
-        raw, terms, error = super()._fitness(ind, reports, weights, config)
-        self.latest[ind.id] = raw
-        return raw, terms, error
-
-    def step(self, generation: int) -> None:
-        """One engine generation, switching the size costs on when their time has come."""
-        settings = self.settings
-        # trials after which the structural search ends (parameter phase, then pruning)
-        structure_end = (1.0 - settings.prune_share - settings.parameter_phase) * self.full_budget
-        used = self.scorer.budget.used
-        if settings.cost_ramp and not self.parameters_only:
-            scale = min(1.0, used / structure_end) if structure_end > 0 else 1.0
-            self.state.config = replace(self.state.config, cost=full_costs(settings, scale))
-        elif delayed_costs(settings) and not self.costs_on:
-            share = self.scorer.budget.used / self.scorer.budget.limit
-            best = self.scorer.recorder.best_fitness
-            if best > self.plateau_best:
-                self.plateau_best, self.plateau_since = best, generation
-            stalled = settings.cost_plateau > 0 and (
-                generation - self.plateau_since >= settings.cost_plateau
-            )
-            if (settings.cost_start > 0 and share >= settings.cost_start) or stalled:
-                self.costs_on = True
-                self.state.config = replace(self.state.config, cost=full_costs(settings))
-                self.event(f"generation {generation}: size costs on")
-        if settings.parameter_phase > 0 and not self.parameters_only:
-            if used >= structure_end:
-                self.parameters_only = True
-                self.state.config = parameter_config(self.state.config, settings)
-                self.event(f"generation {generation}: parameters only")
-                cma = settings.parameter_optimizer == "cma"
-                if (settings.merge_islands or cma) and settings.islands > 1:
-                    self.merge_islands()
-                    self.event(f"generation {generation}: islands merged")
-                if cma:
-                    self.cma = self.start_cma(*self.net_to_tune())
-                    self.event(
-                        f"generation {generation}: CMA-ES on individual {self.cma.parent}'s "
-                        f"{self.cma.layout.dimension} weights and biases"
-                    )
-        if self.cma is not None:
-            self.cma_step(generation)
-            return
-        if self.parameters_only and settings.parameter_sigma_end > 0:
-            phase_end = (1.0 - settings.prune_share) * self.full_budget
-            progress = (used - structure_end) / max(1.0, phase_end - structure_end)
-            self.state.config = phase_sigmas(self.state.config, settings, min(1.0, progress))
-        if settings.restart_after > 0 and generation > 0:
-            best = self.since_restart
-            if best > self.restart_best:
-                self.restart_best, self.restart_since = best, generation
-            elif generation - self.restart_since >= settings.restart_after:
-                self.restart_since, self.restart_best = generation, -math.inf
-                self.since_restart = -math.inf
-                self.restarts += 1
-                self.event(f"generation {generation}: restart {self.restarts}")
-                self.fresh_start(generation)
-                return
-        super().step(generation)
-
-    def merge_islands(self) -> None:
-        """One population from here on: every member moves to island 0 and selection
-        compares them all (see ``merge_islands``)."""
-        state = self.state
-        state.population = [replace(ind, island=0) for ind in state.population]
-        population = replace(state.config.population, islands=1)
-        state.config = replace(state.config, population=population)
-
-    def fresh_start(self, generation: int) -> None:
-        """Generation ``generation`` as a new start population (see ``restart_after``):
-        generation 0's make-up (:func:`evo.population.initial_population`) with new ids and
-        this generation's variation streams."""
-        state = self.state
-        members = initial_population(
-            state.seeds, state.config, generation=generation, first_id=state.next_id
-        )
-        state.next_id = max(ind.id for ind in members) + 1
-        self.adopt(members, generation)
-
-    def adopt(self, members: list[Individual], generation: int) -> list[Individual]:
-        """Evaluate ``members`` as generation ``generation``'s population, record and
-        checkpoint it (a generation made outside the engine's breeding); the evaluated."""
-        state = self.state
-        config = state.config.at(generation)
-        population, evaluations = self.evaluate(members, config, generation)
-        state.population = population
-        state.generation = generation
-        self.record(generation, config, evaluations, 0.0)
-        self.store.save_checkpoint(state)
-        return population
-
-    def net_to_tune(self) -> tuple[Net, int]:
-        """The net the CMA-ES phase tunes and its individual's id: the recorded best (the
-        population's best if nothing is recorded yet), pruned first with
-        ``prune_before_tuning`` (pruning charged to at most ``prune_share`` of the budget)."""
-        if self.best is None:
-            parent = max(self.state.population, key=lambda ind: ind.raw_fitness)
-            return parent.net, parent.id
-        parent = self.best.individual
-        if not self.settings.prune_before_tuning:
-            return parent.net, parent.id
-        budget = self.scorer.budget
-        limit = budget.limit
-        budget.limit = min(limit, budget.used + round(self.settings.prune_share * self.full_budget))
-        # the recorder is settled on the pruned net, and only the tuning's samples follow, so
-        # the run's result is the best of those and the pruned net (see prune_before_tuning)
-        result = self.prune_recorded_best(self.settings.prune_tolerance)
-        budget.limit = limit
-        assert result is not None
-        self.event(f"pruned individual {parent.id} for the tuning: {result.summary()}")
-        # the pruned net stands in for its parent, on the parent's trials, until a tuned
-        # sample beats it (what final_prune_share prunes)
-        stand_in = replace(parent, net=result.net)
-        self.best = replace(self.best, individual=stand_in, fitness=result.fitness)
-        return result.net, parent.id
-
-    def start_cma(self, net: Net, parent: int) -> CmaPhase:
-        """CMA-ES on ``net``'s weights and biases, from that net's values."""
-        layout = FixedNet(net)
-        seed = np.random.SeedSequence([self.state.config.seed, CMA_PHASE_STREAM])
-        sigma0 = self.settings.parameter_sigma or CMA_PHASE_SIGMA
-        search = CmaSearch(layout.vector(), sigma0, np.random.default_rng(seed))
-        return CmaPhase(layout=layout, search=search, parent=parent)
-
-    def cma_step(self, generation: int) -> None:
-        """One CMA-ES generation as an engine generation: its samples are new individuals
-        (children of the tuned net), evaluated, recorded and checkpointed as any."""
-        phase, state = self.cma, self.state
-        assert phase is not None
-        vectors = phase.search.ask()
-        members = [
-            Individual(
-                id=state.next_id + k, net=phase.layout.net(x), parent=phase.parent, born=generation
-            )
-            for k, x in enumerate(vectors)
-        ]
-        state.next_id += len(members)
-        population = self.adopt(members, generation)
-        if len(population) == len(members):  # not cut short by the budget
-            phase.search.tell(vectors, [self.latest.get(ind.id, math.nan) for ind in members])
-
-    def plot(self) -> None:
-        """No fitness.png: the benchmark times the method, not the run directory's figure."""
-
-
-@dataclass(frozen=True)
-class RecordedBest:
-    """The best net recorded: its individual, the generation whose trials scored it (the
-    trials pruning re-runs) and that fitness."""
-
-    individual: Individual
-    generation: int
-    fitness: float
-
-
-@dataclass(frozen=True)
-class CmaPhase:
-    """The CMA-ES parameter phase: the tuned net's layout, the search, the net's id."""
-
-    layout: FixedNet
-    search: CmaSearch
-    parent: int
-
-
 @dataclass(frozen=True)
 class Ens3Method:
     """ENS3 (structural evolution from the empty net) as a benchmark method."""
@@ -614,41 +330,32 @@ class Ens3Method:
     def run(self, task: BenchTask, scorer: Scorer, seed: np.random.SeedSequence) -> None:
         # the engine derives every random draw from one integer run seed
         run_seed = int(seed.generate_state(1, np.uint32)[0])
-        config = run_config(task, self.options, run_seed)
+        config = run_config(task, self.options, run_seed, budget=scorer.budget.limit)
         check_semantics(config, file=CONFIG_SOURCE)
         prepared = Prepared(
             config=config,
             seeds=seed_nets(task, self.options, run_seed),
             config_text=f"# built in code by {CONFIG_SOURCE}\n",
         )
+        budget, recorder = scorer.budget, scorer.recorder
+
+        def record(used: int, net: Net, fitness: float) -> None:
+            budget.used = used
+            recorder.add(used, net, fitness)
+
         with tempfile.TemporaryDirectory(prefix="ens3-compare-") as tmp:
             store, state = start_run(prepared, Path(tmp) / "run")
-            evolution = BudgetedEvolution(
-                store,
-                state,
-                scorer.evaluator,  # its log hook now points at this run's (silent) events
-                progress=False,
-                echo=lambda line: None,
-                scorer=scorer,
-                task=task,
-                settings=self.options,
-            )
-            full = scorer.budget.limit
-            share, tolerance = self.options.end_pruning()
-            cap = int(round(share * full))
-            generation = 0
-            while True:
-                # evolution stops where pruning's reserve begins: what pruning the best net
-                # so far can need at most, and never more than its share (end_pruning)
-                reserve = cap
-                if cap > 0 and evolution.best is not None:
-                    need = max_evaluations(evolution.best.individual.net, self.options.prune_bulk)
-                    reserve = min(cap, need * task.trials_per_net)
-                scorer.budget.limit = full - reserve
-                if scorer.budget.nets_that_fit(1, task) == 0:
-                    break
-                evolution.step(generation)
-                generation += 1
-            scorer.budget.limit = full
-            if share > 0:
-                evolution.prune_recorded_best(tolerance)
+            try:
+                Evolution(
+                    store,
+                    state,
+                    scorer.evaluator,  # its log hook now points at this run's (silent) events
+                    progress=False,
+                    echo=lambda line: None,
+                    report=False,
+                    on_evaluation=record,
+                ).run()
+            finally:
+                store.release()
+        if state.policy.result_net is not None:  # the pruned net, if pruned: its own fitness
+            recorder.settle(state.policy.result_net, state.policy.result_fitness)
