@@ -101,6 +101,9 @@ class PolicyState:
     """Whether the islands have become one population (``parameter_phase.merge_islands``)."""
     tuning: Tuning | None = None
     """The CMA-ES phase, once begun."""
+    before_end: PolicyState | None = None
+    """This state as it was before the pruning that ended the run: a resume with a higher
+    generation limit continues from it, as the uninterrupted run would have."""
 
     def record(self, net: Net, fitness: float) -> None:
         """Note an evaluation of ``net``: the result if it scored best so far."""

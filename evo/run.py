@@ -15,6 +15,7 @@ exactly as the uninterrupted one would have.
 
 from __future__ import annotations
 
+import copy
 import math
 import sys
 import time
@@ -119,6 +120,9 @@ class Evolution:
     def run(self) -> RunState:
         """Run to the generation limit; Ctrl-C stops after the last complete checkpoint."""
         state = self.state
+        policy = getattr(state, "policy", None)
+        if not state.finished and policy is not None and policy.before_end is not None:
+            state.policy = policy.before_end  # resumed after its end: from before the pruning
         try:
             while not state.finished:
                 generation = state.generation + 1
@@ -231,8 +235,10 @@ class Evolution:
         run's result into best-run.yaml: the best net any evaluation scored, or the pruned
         net with its own fitness."""
         assert self.policies is not None
-        policy = self.policies.state
+        before = copy.deepcopy(self.state.policy)
         pruned = self.policies.prune_at_end(self)
+        policy = self.policies.state
+        policy.before_end = before
         best = policy.best
         if pruned is not None and best is not None:
             meta = {
