@@ -1,10 +1,14 @@
-"""The ENS3 benchmark adapter's search policies (benchmarks/peers/ens3_adapter.py): size
-costs switched on late or ramped, restarts of a stalled population, the parameter phase
-(ENS3 or CMA-ES), islands, and pruning, on the fast kinematic world."""
+"""The ENS3 benchmark adapter (benchmarks/peers/ens3_adapter.py) on the engine's search
+policies (evo.policies): size costs switched on late or ramped, restarts of a stalled
+population, the parameter phase (ENS3 or CMA-ES), islands, and pruning, seen through the
+benchmark's recorder on the fast kinematic world; and the recorder's trace of a shipped
+method equal, number for number, to the one the adapter's own loop gave before the engine
+owned these policies."""
 
 from __future__ import annotations
 
 import importlib.util
+import json
 import sys
 from collections.abc import Callable
 from dataclasses import replace
@@ -19,12 +23,15 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from benchmarks import compare  # noqa: E402
 from benchmarks.peers.common import TASKS, RunResult, run_method  # noqa: E402
 from benchmarks.peers.ens3_adapter import (  # noqa: E402
-    BudgetedEvolution,
     Ens3Method,
     Ens3Settings,
     run_config,
 )
 from evo.evaluate import Evaluator  # noqa: E402
+from evo.policies import Policies  # noqa: E402
+from evo.run import Evolution  # noqa: E402
+
+DATA = Path(__file__).resolve().parent / "data"
 
 TASK = TASKS["none"]
 
@@ -42,21 +49,55 @@ def run_ens3(settings: Ens3Settings, budget: int, seed: int) -> RunResult:
 
 def watch_generations(
     monkeypatch: pytest.MonkeyPatch,
-    note: Callable[[BudgetedEvolution, int, Any], Any],
-    before: Callable[[BudgetedEvolution], Any] = lambda evolution: None,
+    note: Callable[[Evolution, int, Any], Any],
+    before: Callable[[Evolution], Any] = lambda evolution: None,
 ) -> list[Any]:
     """The list that gets ``note(evolution, generation, before(evolution))`` after each
-    generation of the next runs: what a policy did, next to what it saw when it began."""
+    generation of the next runs: what a policy did, next to what it saw when it began
+    (``evolution.policies.state``: the policies' state)."""
     seen = []
-    original = BudgetedEvolution.step
+    original = Evolution.step
 
-    def step(self: BudgetedEvolution, generation: int) -> None:
+    def step(self: Evolution, generation: int) -> None:
         start = before(self)
         original(self, generation)
         seen.append(note(self, generation, start))
 
-    monkeypatch.setattr(BudgetedEvolution, "step", step)
+    monkeypatch.setattr(Evolution, "step", step)
     return seen
+
+
+def policy(evolution: Evolution) -> Any:
+    """The policies' state of a run (:class:`evo.policies.PolicyState`)."""
+    return evolution.policies.state
+
+
+def generation_config(evolution: Evolution, generation: int) -> Any:
+    """The config generation ``generation`` ran with (the policies applied)."""
+    return evolution.policies.configure(evolution.state.config.at(generation))
+
+
+def test_the_recorder_trace_is_the_one_of_the_adapters_own_loop_before_the_engine() -> None:
+    """ens3-cost-restart-tune (late costs, restarts, grow - prune - tune with CMA-ES) on the
+    kinematic task: every (trials used, fitness, size) the recorder saw and the reported
+    net are what benchmarks/peers/ens3_adapter.py's BudgetedEvolution gave at commit
+    9d4f5ba, bit for bit (tests/data/ens3_cost_restart_tune_trace.json)."""
+    pytest.importorskip("cma")
+    expected = json.loads((DATA / "ens3_cost_restart_tune_trace.json").read_text())
+    method = compare.make_method(expected["method"], None, expected["population"])  # type: ignore[arg-type]
+    with Evaluator(1) as evaluator:
+        result = run_method(
+            method,
+            TASKS[expected["task"]],
+            budget=expected["budget"],
+            seed=expected["seed"],
+            evaluator=evaluator,
+        )
+    trace = [[e.trials_used, e.fitness, e.hidden, e.synapses] for e in result.evaluations]
+    assert trace == expected["trace"]
+    assert result.best_fitness == expected["best_fitness"]
+    assert [result.hidden, result.synapses] == expected["size"]
+    assert result.trials_used == expected["trials_used"]
 
 
 def test_ramped_costs_charge_each_generation_its_share_of_the_structural_search(
@@ -75,10 +116,10 @@ def test_ramped_costs_charge_each_generation_its_share_of_the_structural_search(
         monkeypatch,
         lambda evolution, generation, used: (
             used,
-            evolution.parameters_only,
+            policy(evolution).parameters_only,
             evolution.state.population,
         ),
-        before=lambda evolution: evolution.scorer.budget.used,
+        before=lambda evolution: policy(evolution).used,
     )
     run_ens3(settings, budget=budget, seed=1)
     partly_charged = 0
@@ -104,8 +145,8 @@ def test_a_restart_comes_exactly_when_the_best_since_the_last_one_has_stalled(
     after = 2
     seen = watch_generations(
         monkeypatch,
-        lambda evolution, generation, start: (*start, evolution.restarts > start[1]),
-        before=lambda evolution: (evolution.since_restart, evolution.restarts),
+        lambda evolution, generation, start: (*start, policy(evolution).restarts > start[1]),
+        before=lambda evolution: (policy(evolution).since_restart, policy(evolution).restarts),
     )
     run_ens3(Ens3Settings(restart_after=after, population_size=8), budget=400, seed=3)
     bests = [best for best, _, _ in seen]
@@ -128,11 +169,11 @@ def test_restart_replaces_a_stalled_population_by_a_fresh_start_and_keeps_the_be
     seen = watch_generations(
         monkeypatch,
         lambda evolution, generation, start: (
-            evolution.restarts > start[0],
+            policy(evolution).restarts > start[0],
             start[1],
             evolution.state.population,
         ),
-        before=lambda evolution: (evolution.restarts, evolution.state.next_id),
+        before=lambda evolution: (policy(evolution).restarts, evolution.state.next_id),
     )
     plain = run_ens3(Ens3Settings(), budget=200, seed=3).evaluations
     seen.clear()
@@ -220,9 +261,9 @@ def test_parameter_sigma_end_shrinks_the_steps_geometrically_over_the_phase(monk
     seen = watch_generations(
         monkeypatch,
         lambda evolution, generation, start: (
-            evolution.parameters_only,
-            evolution.state.config.variation.weight.sigma,
-            evolution.state.config.variation.bias.sigma,
+            policy(evolution).parameters_only,
+            generation_config(evolution, generation).variation.weight.sigma,
+            generation_config(evolution, generation).variation.bias.sigma,
         ),
     )
     settings = Ens3Settings(parameter_phase=0.6, parameter_sigma=0.4, parameter_sigma_end=0.05)
@@ -245,8 +286,8 @@ def test_islands_merge_into_one_population_when_the_parameter_phase_begins(monke
     seen = watch_generations(
         monkeypatch,
         lambda evolution, generation, start: (
-            evolution.parameters_only,
-            evolution.state.config.population.islands,
+            policy(evolution).parameters_only,
+            generation_config(evolution, generation).population.islands,
             {ind.island for ind in evolution.state.population},
         ),
     )
@@ -265,22 +306,25 @@ def test_cma_phase_tunes_the_recorded_best_net_with_its_structure_fixed(monkeypa
     """parameter_optimizer 'cma': from the switch on, every net is the recorded best net
     of that moment with other weights and biases (same neurons, same synapses), the
     first samples lie around that net's own values, and the budget is used exactly."""
-    starts, samples = [], []
-    original_start, original_step = BudgetedEvolution.start_cma, BudgetedEvolution.cma_step
+    starts = []
+    original_start = Policies.start_tuning
 
-    def start_cma(self, net, parent):  # noqa: ANN001, ANN202
-        assert net is self.best.individual.net, "without prune_before_tuning: the recorded best"
+    def start_tuning(self, net, parent):  # noqa: ANN001, ANN202
+        assert net is self.state.best.individual.net, "without before_tuning: the recorded best"
         starts.append(net)
         return original_start(self, net, parent)
 
-    def cma_step(self, generation):  # noqa: ANN001, ANN202
-        original_step(self, generation)
-        samples.append([ind.net for ind in self.state.population])
-
-    monkeypatch.setattr(BudgetedEvolution, "start_cma", start_cma)
-    monkeypatch.setattr(BudgetedEvolution, "cma_step", cma_step)
+    monkeypatch.setattr(Policies, "start_tuning", start_tuning)
+    tuned_generations = watch_generations(
+        monkeypatch,
+        lambda evolution, generation, tuning: (
+            [ind.net for ind in evolution.state.population] if tuning is not None else None
+        ),
+        before=lambda evolution: policy(evolution).tuning,
+    )
     settings = Ens3Settings(parameter_phase=0.5, parameter_optimizer="cma", parameter_sigma=0.1)
     result = run_ens3(settings, budget=200, seed=2)
+    samples = [nets for nets in tuned_generations if nets is not None]
     assert len(starts) == 1 and len(samples) >= 2
     (tuned,) = starts
 
@@ -366,15 +410,15 @@ def test_prune_before_tuning_tunes_the_pruned_net_and_reports_a_tuned_one(monkey
     samples only the pruned structure, and the run reports a net of that structure with
     its own recorded fitness (no pruning at the end); the budget is used exactly."""
     chosen = []
-    original = BudgetedEvolution.net_to_tune
+    original = Policies.net_to_tune
 
-    def net_to_tune(self):  # noqa: ANN001, ANN202
-        best = self.best.individual.net
-        net, parent = original(self)
+    def net_to_tune(self, engine):  # noqa: ANN001, ANN202
+        best = self.state.best.individual.net
+        net, parent = original(self, engine)
         chosen.append((best, net))
         return net, parent
 
-    monkeypatch.setattr(BudgetedEvolution, "net_to_tune", net_to_tune)
+    monkeypatch.setattr(Policies, "net_to_tune", net_to_tune)
     settings = Ens3Settings(
         parameter_phase=0.4,
         prune_share=0.2,
@@ -402,17 +446,17 @@ def test_final_prune_prunes_the_best_tuned_net_and_reports_it(monkeypatch) -> No
     otherwise report (the best tuned one, or the pruned one standing in for its parent),
     removes something at a tolerance of 20 % and reports that net, charged to the budget."""
     starts = []
-    original = BudgetedEvolution.prune_recorded_best
+    original = Policies.prune_best
 
-    def prune_recorded_best(self, tolerance):  # noqa: ANN001, ANN202
-        if self.cma is not None:  # the final pruning, after the tuning began
-            individual, reference = self.best.individual, self.best.fitness
-            assert individual.net is self.scorer.recorder.best_net
-            assert reference == self.scorer.recorder.best_fitness
+    def prune_best(self, engine, tolerance, limit):  # noqa: ANN001, ANN202
+        if self.state.tuning is not None:  # the final pruning, after the tuning began
+            individual, reference = self.state.best.individual, self.state.best.fitness
+            assert individual.net is self.state.result_net
+            assert reference == self.state.result_fitness
             starts.append((individual.net, reference))
-        return original(self, tolerance)
+        return original(self, engine, tolerance, limit)
 
-    monkeypatch.setattr(BudgetedEvolution, "prune_recorded_best", prune_recorded_best)
+    monkeypatch.setattr(Policies, "prune_best", prune_best)
     settings = Ens3Settings(
         parameter_phase=0.4,
         prune_share=0.1,
