@@ -100,6 +100,19 @@ def test_the_recorder_trace_is_the_one_of_the_adapters_own_loop_before_the_engin
     assert result.trials_used == expected["trials_used"]
 
 
+def test_the_shipped_config_is_the_benchmarks_ens3_cost_restart_tune_on_the_rail() -> None:
+    """configs/rail_cost_restart_tune.yaml is the run config the benchmark builds for
+    ens3-cost-restart-tune on rail:hind at 900 trials (same task, operators and policies):
+    ``ens3 evolve`` with the benchmark's run seed runs the benchmark's run."""
+    from evo.configfile import load_config
+
+    config = load_config(
+        Path(__file__).resolve().parents[1] / "configs/rail_cost_restart_tune.yaml"
+    )
+    method = compare.make_method("ens3-cost-restart-tune", None, None)  # type: ignore[arg-type]
+    assert config == run_config(TASKS["rail:hind"], method.options, config.seed, budget=900)
+
+
 def test_ramped_costs_charge_each_generation_its_share_of_the_structural_search(
     monkeypatch,
 ) -> None:

@@ -1,5 +1,6 @@
 """Run configs: the option table, YAML validation, schedules, bad input on the CLI."""
 
+import importlib.util
 import re
 from pathlib import Path
 
@@ -164,7 +165,21 @@ def test_describe_config_prints_the_reference_table(capsys):
     assert capsys.readouterr().out == reference_table()
 
 
-@pytest.mark.parametrize("name", ["quickstart", "rail_fore", "rail_middle", "rail_hind"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "quickstart",
+        "rail_fore",
+        "rail_middle",
+        "rail_hind",
+        pytest.param(
+            "rail_cost_restart_tune",
+            marks=pytest.mark.skipif(
+                importlib.util.find_spec("cma") is None, reason="CMA-ES phase: pycma"
+            ),
+        ),
+    ],
+)
 def test_shipped_configs_are_valid(name):
     prepared = prepare(ROOT / "configs" / f"{name}.yaml")
     assert prepared.config.world.startswith("rail:")
