@@ -59,14 +59,8 @@ class BenchTask:
     @property
     def trial_settings(self) -> TrialSettings:
         """What every trial of the task shares (world, scenarios, lengths, noise)."""
-        return TrialSettings(
-            world=self.world,
-            scenarios=self.scenarios,
-            trials=self.trials,
-            steps=self.steps,
-            warmup=self.warmup,
-            noise=self.noise,
-        )
+        shared = ("world", "scenarios", "trials", "steps", "warmup", "noise")
+        return TrialSettings(**{name: getattr(self, name) for name in shared})
 
     @property
     def trials_per_net(self) -> int:

@@ -27,26 +27,9 @@ from typing import Any
 import numpy as np
 
 from benchmarks.peers.common import BenchTask, Scorer
-from evo.config import (
-    PARAMETER_OPTIMIZERS,
-    BiasChange,
-    Budget,
-    Cost,
-    DeleteNeuron,
-    DeleteSynapse,
-    InsertNeuron,
-    InsertSynapse,
-    ParameterPhase,
-    Population,
-    Prune,
-    Restart,
-    RunConfig,
-    SeedRef,
-    Variation,
-    WeightChange,
-)
+from evo.config import PARAMETER_OPTIMIZERS, RunConfig
+from evo.configfile import parse_config
 from evo.run import Evolution, start_run
-from evo.schedule import Schedule
 from evo.setup import Prepared, check_semantics
 from evo.streams import Stream
 from nets import Net, Synapse
@@ -229,86 +212,90 @@ def direct_seed(world: str, sigma: float, seed: int, index: int = 0) -> Net:
     return replace(net, synapses=synapses, name="direct", meta={"seed": "direct"})
 
 
+CONFIG_KEYS: dict[str, tuple[str, ...]] = {
+    "pressure": ("population.pressure",),
+    "keep_best": ("population.keep_best",),
+    "reevaluate": ("population.reevaluate",),
+    "islands": ("population.islands",),
+    "migration_interval": ("population.migration_interval",),
+    "weight_probability": ("variation.weight.probability",),
+    "weight_sigma": ("variation.weight.sigma",),
+    "bias_probability": ("variation.bias.probability",),
+    "bias_sigma": ("variation.bias.sigma",),
+    "insert_synapse_sigma": ("variation.insert_synapse.sigma", "variation.insert_neuron.sigma"),
+    "connectivity": ("variation.insert_neuron.connectivity",),
+    "max_hidden": ("variation.insert_neuron.max_hidden",),
+    "delete_synapse_probability": ("variation.delete_synapse.probability",),
+    "delete_neuron_probability": ("variation.delete_neuron.probability",),
+    "cost_neuron": ("cost.neuron",),
+    "cost_synapse": ("cost.synapse",),
+    "cost_relative": ("cost.relative",),
+    "cost_ramp": ("cost.ramp",),
+    "cost_start": ("cost.start",),
+    "cost_plateau": ("cost.plateau",),
+    "restart_after": ("restart.after",),
+    "parameter_phase": ("parameter_phase.share",),
+    "parameter_optimizer": ("parameter_phase.optimizer",),
+    "parameter_sigma": ("parameter_phase.sigma",),
+    "parameter_sigma_end": ("parameter_phase.sigma_end",),
+    "merge_islands": ("parameter_phase.merge_islands",),
+    "prune_share": ("prune.share",),
+    "prune_tolerance": ("prune.tolerance",),
+    "prune_bulk": ("prune.bulk",),
+    "prune_before_tuning": ("prune.before_tuning",),
+    "final_prune_share": ("prune.final_share",),
+    "final_prune_tolerance": ("prune.final_tolerance",),
+}
+"""The run config key(s) each :class:`Ens3Settings` field sets, as it is; the others are
+derived (:func:`run_config`) or choose the seed nets (``seed_net``)."""
+
+
 def run_config(
     task: BenchTask, settings: Ens3Settings, seed: int, budget: int | None = None
 ) -> RunConfig:
-    """The ENS3 run config of a benchmark task with a budget of ``budget`` trials (what a
-    YAML file would hold)."""
+    """The ENS3 run config of a benchmark task with a budget of ``budget`` trials: what a
+    YAML file would hold (configs/rail_cost_restart_tune.yaml is one), checked as one."""
     sensors, motors = interface_for(task.world)
     neurons = len(sensors) + len(motors)
     pairs = neurons * len(motors)  # allowed (source, target) pairs of the empty seed
-    return RunConfig(
-        world=task.world,
-        seeds=(SeedRef(net="seed:empty"),),  # replaced by the net of ``seed_net`` in run()
-        scenarios=task.scenarios,
-        steps=task.steps,
-        warmup=task.warmup,
-        trials=task.trials,
-        noise=task.noise,
-        seed=seed,
-        generations=None,
-        fitness=dict(task.weights),
-        cost=Cost(
-            neuron=settings.cost_neuron,
-            synapse=settings.cost_synapse,
-            relative=settings.cost_relative,
-            start=settings.cost_start,
-            plateau=settings.cost_plateau,
-            ramp=settings.cost_ramp,
+    keys: dict[str, Any] = {
+        "world": task.world,
+        "scenarios": list(task.scenarios),
+        "steps": task.steps,
+        "warmup": task.warmup,
+        "trials": task.trials,
+        "noise": task.noise,
+        "seed": seed,
+        "fitness": dict(task.weights),
+        "budget.trials": budget,
+        "population.size": population_sizes(settings),
+        "variation.weight.limit": 20.0,
+        "variation.bias.limit": 10.0,
+        "variation.insert_synapse.probability": min(
+            1.0, settings.new_synapses_per_variation / pairs
         ),
-        budget=Budget(trials=budget),
-        restart=Restart(after=settings.restart_after),
-        parameter_phase=ParameterPhase(
-            share=settings.parameter_phase,
-            optimizer=settings.parameter_optimizer,
-            sigma=settings.parameter_sigma,
-            sigma_end=settings.parameter_sigma_end,
-            merge_islands=settings.merge_islands,
+        "variation.insert_neuron.probability": min(
+            1.0, settings.new_neurons_per_variation / neurons
         ),
-        prune=Prune(
-            tolerance=settings.prune_tolerance,
-            bulk=settings.prune_bulk,
-            share=settings.prune_share,
-            before_tuning=settings.prune_before_tuning,
-            final_share=settings.final_prune_share,
-            final_tolerance=settings.final_prune_tolerance,
-        ),
-        population=Population(
-            size=population_sizes(settings),
-            pressure=settings.pressure,
-            keep_best=settings.keep_best,
-            reevaluate=settings.reevaluate,
-            islands=settings.islands,
-            migration_interval=settings.migration_interval,
-        ),
-        variation=Variation(
-            weight=WeightChange(
-                probability=settings.weight_probability, sigma=settings.weight_sigma, limit=20.0
-            ),
-            bias=BiasChange(
-                probability=settings.bias_probability, sigma=settings.bias_sigma, limit=10.0
-            ),
-            insert_synapse=InsertSynapse(
-                probability=min(1.0, settings.new_synapses_per_variation / pairs),
-                sigma=settings.insert_synapse_sigma,
-            ),
-            insert_neuron=InsertNeuron(
-                probability=min(1.0, settings.new_neurons_per_variation / neurons),
-                connectivity=settings.connectivity,
-                max_hidden=settings.max_hidden,
-                sigma=settings.insert_synapse_sigma,
-            ),
-            delete_synapse=DeleteSynapse(probability=settings.delete_synapse_probability),
-            delete_neuron=DeleteNeuron(probability=settings.delete_neuron_probability),
-        ),
-    )
+    }
+    for name, targets in CONFIG_KEYS.items():
+        for key in targets:
+            keys[key] = getattr(settings, name)
+    data: dict[str, Any] = {}
+    for key, value in keys.items():
+        *sections, leaf = key.split(".")
+        section = data
+        for part in sections:
+            section = section.setdefault(part, {})
+        section[leaf] = value
+    return parse_config(data, file=CONFIG_SOURCE, base=RunConfig())
 
 
-def population_sizes(settings: Ens3Settings) -> int | Schedule:
+def population_sizes(settings: Ens3Settings) -> int | dict[int, int]:
     """``population.size``: a schedule from ``initial_population_size`` at generation 0 to
     ``population_size`` from generation 1, or just ``population_size``."""
     if settings.initial_population_size > settings.population_size:
-        return Schedule(((0, settings.initial_population_size), (1, settings.population_size)))
+        return {0: settings.initial_population_size, 1: settings.population_size}
     return settings.population_size
 
 
