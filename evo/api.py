@@ -155,6 +155,12 @@ def run_status(run_dir: str | Path) -> str:
             f"({store.best_of(int(best['generation'])).relative_to(store.path)})",
             f"time       {seconds:.0f} s evaluated over {len(rows)} generations",
         ]
+    policy = getattr(state, "policy", None)
+    if policy is not None:
+        budget = config.budget.trials
+        used = f"{policy.used} of {budget} trials used" if budget else f"{policy.used} trials used"
+        result = f"; result {policy.result_fitness:.4g}" if policy.result_net is not None else ""
+        lines.append(f"budget     {used}{result} (best-run.yaml when finished)")
     if state.events:
         lines.append(f"last event {state.events[-1]}")
     return "\n".join(lines) + "\n"

@@ -11,7 +11,7 @@ import sys
 import pytest
 from conftest import assert_same_run, log_without_seconds
 
-from evo.api import evolve, resume
+from evo.api import evolve, resume, run_status
 from evo.config import RunConfig
 from evo.configfile import parse_config_text
 from evo.policies import uses_policies
@@ -92,6 +92,7 @@ def test_a_budget_stops_the_run_when_no_net_fits_and_cuts_the_last_generation(tm
     assert spent == [int(row["population"]) * PER_NET for row in rows]
     assert spent[0] == 10 * PER_NET and 0 < spent[-1] < min(spent[:-1]), "the last cut short"
     assert f"finished after generation {len(rows) - 1}; 84 of 85 trials used" in events(out)
+    assert "budget     84 of 85 trials used; result" in run_status(out)
     result = load_net(out / "best-run.yaml")
     assert result.meta["fitness"] == state.policy.result_fitness
     assert state.policy.result_fitness == max(float(row["best_fitness"]) for row in rows)
