@@ -4,7 +4,7 @@ restarts, a parameter phase (ENS3 or CMA-ES) and pruning with a share of the bud
 They are config sections (``budget``, ``cost.start`` / ``plateau`` / ``ramp``,
 ``restart``, ``parameter_phase``, ``prune.share`` ...). A run that uses none of them has no
 :class:`PolicyState` and its loop is the plain one. Otherwise the generation loop
-(:class:`evo.run.Evolution`) asks :class:`Policies` at four points:
+(:class:`evo.run.Evolution`) asks :class:`Policies` through a few calls:
 
 * before a generation: :meth:`Policies.spent` (does a net still fit before the pruning
   reserve?), then :meth:`Policies.plan` - what this generation is (bred as usual, a fresh
@@ -247,9 +247,9 @@ class Policies:
         self.limit = self.full - self.reserve()
         return self.nets_that_fit(1) == 0
 
-    def fits(self, due: Sequence[Individual]) -> int:
-        """How many of the individuals due for trials (in order) fit in the budget."""
-        return self.nets_that_fit(len(due))
+    def fits(self, due: int) -> int:
+        """How many of ``due`` nets due for trials (the first, in order) fit in the budget."""
+        return self.nets_that_fit(due)
 
     # ---- a generation ----------------------------------------------------------------
     def plan(self, engine: Any, generation: int) -> str:
@@ -370,7 +370,7 @@ class Policies:
             self.charge(ind.net, fitness)
 
     # ---- pruning and tuning ------------------------------------------------------------
-    def prune_best(self, engine: Any, tolerance: float, limit: int) -> Any:
+    def prune_recorded_best(self, engine: Any, tolerance: float, limit: int) -> Any:
         """Prune the best net recorded within ``limit`` trials used, at ``tolerance``; the
         pruned net becomes the run's result. None without a recorded net."""
         best = self.state.best
@@ -397,7 +397,7 @@ class Policies:
             limit = self.full
         else:  # stopped by the generation limit: at most the share
             limit = min(self.full, self.state.used + int(round(share * self.full)))
-        return self.prune_best(engine, tolerance, limit)
+        return self.prune_recorded_best(engine, tolerance, limit)
 
     def net_to_tune(self, engine: Any) -> tuple[Net, int]:
         """The net CMA-ES tunes and its individual's id: the recorded best (the population's
@@ -411,7 +411,7 @@ class Policies:
             return parent.net, parent.id
         share = self.config.prune.share
         limit = min(self.limit, state.used + round(share * self.full))
-        result = self.prune_best(engine, self.config.prune.tolerance, limit)
+        result = self.prune_recorded_best(engine, self.config.prune.tolerance, limit)
         engine.event(f"pruned individual {parent.id} for the tuning: {result.summary()}")
         # the pruned net stands in for its parent, on the parent's trials, until a tuned
         # sample beats it

@@ -171,7 +171,7 @@ class Evolution:
                 self.event(f"generation {generation}: {migration}")
         if policies is not None:  # the last generation: only the nets that still fit
             due = [ind.id for ind in due_for_trials(population, config)]
-            dropped = set(due[policies.fits(due) :])
+            dropped = set(due[policies.fits(len(due)) :])
             population = [ind for ind in population if ind.id not in dropped]
         bred = len(population)
         evaluated_at = time.perf_counter()

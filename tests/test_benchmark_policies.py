@@ -459,9 +459,9 @@ def test_final_prune_prunes_the_best_tuned_net_and_reports_it(monkeypatch) -> No
     otherwise report (the best tuned one, or the pruned one standing in for its parent),
     removes something at a tolerance of 20 % and reports that net, charged to the budget."""
     starts = []
-    original = Policies.prune_best
+    original = Policies.prune_recorded_best
 
-    def prune_best(self, engine, tolerance, limit):  # noqa: ANN001, ANN202
+    def prune_recorded_best(self, engine, tolerance, limit):  # noqa: ANN001, ANN202
         if self.state.tuning is not None:  # the final pruning, after the tuning began
             individual, reference = self.state.best.individual, self.state.best.fitness
             assert individual.net is self.state.result_net
@@ -469,7 +469,7 @@ def test_final_prune_prunes_the_best_tuned_net_and_reports_it(monkeypatch) -> No
             starts.append((individual.net, reference))
         return original(self, engine, tolerance, limit)
 
-    monkeypatch.setattr(Policies, "prune_best", prune_best)
+    monkeypatch.setattr(Policies, "prune_recorded_best", prune_recorded_best)
     settings = Ens3Settings(
         parameter_phase=0.4,
         prune_share=0.1,
