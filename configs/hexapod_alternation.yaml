@@ -1,8 +1,9 @@
-# The hexapod stage with a coordination term first (docs/thesis_method.md, "Session 12"):
-# as 2.1.4 rewards the wanted pattern before distance, generations 0-11 pay mostly for
-# neighbouring legs alternating (alternation: exactly one of two neighbours in stance,
-# stepping legs with even swing and stance), then mostly for carried distance. The shipped
-# rail legs and the coupling co-evolve. Under test: its result is not in yet.
+# The hexapod stage with a coordination term (docs/thesis_method.md, section 5): neighbouring
+# legs alternating (alternation: exactly one of two neighbours in stance, stepping legs
+# with even swing and stance) weighted as much as carried distance, from a team that
+# already carries the body: session 11's pipeline hexapod after 25 generations of carried
+# distance alone (configs/nets/team-s11/; the shipped rail legs let the body sag to half
+# its standing height). Measured: alternation rises to chance level, no tripod (section 5).
 #   ens3 evolve configs/hexapod_alternation.yaml --out runs/hexapod_alternation --jobs 2
 world: hexapod
 scenarios: [flat, rough]
@@ -11,10 +12,10 @@ warmup: 20
 trials: 1
 noise: 0.02
 seed: 1
-generations: 30
+generations: 20
 fitness:
-  alternation: {0: 1.0, 12: 0.5}
-  carried_distance: {0: 0.3, 12: 1.0}
+  alternation: 1.0
+  carried_distance: 1.0
   jerk: -0.3
 population:
   size: 10                   # per population
@@ -29,9 +30,9 @@ variation:                   # the legs already walk: weights and new synapses, 
   delete_synapse: {probability: 0.02}
   delete_neuron: {probability: 0.0}
 coevolution:
-  fore: [nets/fore.yaml]
-  middle: [nets/middle.yaml]
-  hind: [nets/hind.yaml]
-  coupling: [seed:coupling-none, seed:coupling-ipsilateral]
+  fore: [nets/team-s11/fore.yaml]
+  middle: [nets/team-s11/middle.yaml]
+  hind: [nets/team-s11/hind.yaml]
+  coupling: [nets/team-s11/coupling.yaml]
   coupling_mode: any
   partners: best

@@ -304,7 +304,8 @@ def test_short_coevolution_on_the_pybullet_hexapod(tmp_path):
 
 
 @pytest.mark.parametrize(
-    "name", ["hexapod_coevolution", "hexapod_from_rail", "hexapod_coupling_only"]
+    "name",
+    ["hexapod_coevolution", "hexapod_from_rail", "hexapod_coupling_only", "hexapod_alternation"],
 )
 def test_shipped_hexapod_coevolution_configs_validate(name):
     prepared = prepare(Path(__file__).parents[1] / "configs" / f"{name}.yaml")

@@ -1,0 +1,198 @@
+ens3-net: 1
+name: coupling-ipsilateral
+description: foot contact to the ipsilateral neighbours' interface neurons
+meta:
+  coupling: true
+  population: coupling
+  generation: 24
+  individual: 102
+  parent: 99
+  fitness: 0.25575289731670714
+neurons:
+- {id: 1, role: input, label: R1.TC-angle}
+- {id: 2, role: input, label: R1.CTr-angle}
+- {id: 3, role: input, label: R1.FTi-angle}
+- {id: 4, role: input, label: R1.foot}
+- {id: 5, role: input, label: R2.TC-angle}
+- {id: 6, role: input, label: R2.CTr-angle}
+- {id: 7, role: input, label: R2.FTi-angle}
+- {id: 8, role: input, label: R2.foot}
+- {id: 9, role: input, label: R3.TC-angle}
+- {id: 10, role: input, label: R3.CTr-angle}
+- {id: 11, role: input, label: R3.FTi-angle}
+- {id: 12, role: input, label: R3.foot}
+- {id: 13, role: input, label: L1.TC-angle}
+- {id: 14, role: input, label: L1.CTr-angle}
+- {id: 15, role: input, label: L1.FTi-angle}
+- {id: 16, role: input, label: L1.foot}
+- {id: 17, role: input, label: L2.TC-angle}
+- {id: 18, role: input, label: L2.CTr-angle}
+- {id: 19, role: input, label: L2.FTi-angle}
+- {id: 20, role: input, label: L2.foot}
+- {id: 21, role: input, label: L3.TC-angle}
+- {id: 22, role: input, label: L3.CTr-angle}
+- {id: 23, role: input, label: L3.FTi-angle}
+- {id: 24, role: input, label: L3.foot}
+- {id: 25, role: output, label: R1.iface-1, bias: -0.19745253736672339}
+- {id: 26, role: output, label: R1.iface-2, bias: -0.00822550959443386}
+- {id: 27, role: output, label: R2.iface-1}
+- {id: 28, role: output, label: R2.iface-2, bias: -0.07546885563234454}
+- {id: 29, role: output, label: R3.iface-1, bias: -0.17579007937454036}
+- {id: 30, role: output, label: R3.iface-2}
+- {id: 31, role: output, label: L1.iface-1}
+- {id: 32, role: output, label: L1.iface-2, bias: 0.20836162301829944}
+- {id: 33, role: output, label: L2.iface-1, bias: 0.4676612949601747}
+- {id: 34, role: output, label: L2.iface-2, bias: -0.02053284917650553}
+- {id: 35, role: output, label: L3.iface-1, bias: 0.15999041645570858}
+- {id: 36, role: output, label: L3.iface-2, bias: 0.2549983456555619}
+synapses:
+- {from: 5, to: 25, weight: 0.24073668792710423}
+- {from: 6, to: 25, weight: 0.7655220323146913}
+- {from: 7, to: 25, weight: 2.23060803156355}
+- {from: 12, to: 25, weight: -1.6358236017515946}
+- {from: 13, to: 25, weight: 0.053527858695782575}
+- {from: 16, to: 25, weight: 0.20385834747610526}
+- {from: 17, to: 25, weight: -1.3132242490501023}
+- {from: 19, to: 25, weight: 1.011036946960618}
+- {from: 20, to: 25, weight: 1.3409309161606107}
+- {from: 22, to: 25, weight: -1.283667522754449}
+- {from: 23, to: 25, weight: -1.7748266993869857}
+- {from: 5, to: 26, weight: -0.7839439770996316}
+- {from: 6, to: 26, weight: 1.0324768929067454}
+- {from: 7, to: 26, weight: 2.3764511173683793}
+- {from: 8, to: 26, weight: -0.23415907179308404}
+- {from: 11, to: 26, weight: 0.24522463611314851}
+- {from: 15, to: 26, weight: 1.516698987076173}
+- {from: 17, to: 26, weight: -0.43222179648804976}
+- {from: 19, to: 26, weight: -1.72615008168423}
+- {from: 20, to: 26, weight: 0.8933521166458624}
+- {from: 22, to: 26, weight: 0.1849984193367949}
+- {from: 24, to: 26, weight: 1.0845932083864114}
+- {from: 2, to: 27, weight: 3.0029125555617675}
+- {from: 4, to: 27, weight: -0.5983908862182205}
+- {from: 10, to: 27, weight: -0.9322040226328437}
+- {from: 12, to: 27, weight: 2.0486038127552693}
+- {from: 13, to: 27, weight: -0.20567620849149526}
+- {from: 14, to: 27, weight: -1.1319632834813724}
+- {from: 15, to: 27, weight: 0.05664503167113151}
+- {from: 16, to: 27, weight: 1.92303177668537}
+- {from: 17, to: 27, weight: 0.8013541843968356}
+- {from: 19, to: 27, weight: 2.2374996208637445}
+- {from: 20, to: 27, weight: -1.3058338766005648}
+- {from: 21, to: 27, weight: -1.4393136506826207}
+- {from: 22, to: 27, weight: 0.1984049729823344}
+- {from: 23, to: 27, weight: -0.570227761882139}
+- {from: 24, to: 27, weight: 1.5632138385054706}
+- {from: 1, to: 28, weight: 0.0010319628998106678}
+- {from: 2, to: 28, weight: -1.3910224940001077}
+- {from: 3, to: 28, weight: 1.8387198711741646}
+- {from: 9, to: 28, weight: 1.406589713996215}
+- {from: 10, to: 28, weight: 0.47718680746946873}
+- {from: 12, to: 28, weight: 1.3435957439220791}
+- {from: 13, to: 28, weight: -2.00051190196815}
+- {from: 14, to: 28, weight: 0.39401553559012664}
+- {from: 15, to: 28, weight: -2.180218741594735}
+- {from: 16, to: 28, weight: -1.1350151841408023}
+- {from: 19, to: 28, weight: 0.9095370422309194}
+- {from: 20, to: 28, weight: 0.9547421379126684}
+- {from: 21, to: 28, weight: 1.1936498484502032}
+- {from: 23, to: 28, weight: -0.7050285819906792}
+- {from: 1, to: 29, weight: 0.47541714014766423}
+- {from: 2, to: 29, weight: 1.532292890425479}
+- {from: 4, to: 29, weight: 0.22799793611415156}
+- {from: 5, to: 29, weight: -1.474942316679826}
+- {from: 6, to: 29, weight: 0.11305623296451145}
+- {from: 7, to: 29, weight: 0.041892610413220614}
+- {from: 8, to: 29, weight: 1.0477313438841511}
+- {from: 13, to: 29, weight: 0.35677697849640144}
+- {from: 14, to: 29, weight: -1.8053779025971446}
+- {from: 16, to: 29, weight: 1.2658049968769314}
+- {from: 17, to: 29, weight: 0.7218725128313526}
+- {from: 19, to: 29, weight: -1.7204002949889243}
+- {from: 21, to: 29, weight: 1.031146046262058}
+- {from: 23, to: 29, weight: 1.6015326255067013}
+- {from: 24, to: 29, weight: 1.5389008122953252}
+- {from: 1, to: 30, weight: 0.8223614997328093}
+- {from: 2, to: 30, weight: 0.5191652434917529}
+- {from: 4, to: 30, weight: -0.9484247295839618}
+- {from: 7, to: 30, weight: -1.670949941495898}
+- {from: 8, to: 30, weight: -0.5230817105679773}
+- {from: 13, to: 30, weight: 0.006088145911020609}
+- {from: 14, to: 30, weight: 0.030076319240167182}
+- {from: 15, to: 30, weight: 0.9329521701935024}
+- {from: 16, to: 30, weight: 1.1545419209758576}
+- {from: 17, to: 30, weight: 2.5178174463363208}
+- {from: 21, to: 30, weight: -0.24314609687374908}
+- {from: 22, to: 30, weight: 0.009677088209148865}
+- {from: 23, to: 30, weight: -0.8118770567676797}
+- {from: 24, to: 30, weight: -2.4819969013057337}
+- {from: 1, to: 31, weight: -1.4585364056151915}
+- {from: 3, to: 31, weight: 0.5812553364543426}
+- {from: 4, to: 31, weight: -1.751154408655527}
+- {from: 5, to: 31, weight: -2.636068228903572}
+- {from: 6, to: 31, weight: -0.06352199618941598}
+- {from: 8, to: 31, weight: 1.6049971576701747}
+- {from: 10, to: 31, weight: 0.27075372726435953}
+- {from: 11, to: 31, weight: -3.5456771711696993}
+- {from: 17, to: 31, weight: -0.6893933443166511}
+- {from: 18, to: 31, weight: -1.0093571933228072}
+- {from: 19, to: 31, weight: -1.4300402338727207}
+- {from: 21, to: 31, weight: -0.26380209074560257}
+- {from: 1, to: 32, weight: -0.025473204071152146}
+- {from: 2, to: 32, weight: -1.481983804189095}
+- {from: 3, to: 32, weight: -3.3080276261021324}
+- {from: 4, to: 32, weight: 0.0682859633187094}
+- {from: 5, to: 32, weight: -1.2743251292600282}
+- {from: 8, to: 32, weight: 0.036759340497350024}
+- {from: 10, to: 32, weight: 1.174474973112859}
+- {from: 20, to: 32, weight: 1.230660004912031}
+- {from: 21, to: 32, weight: -0.7164408553050976}
+- {from: 22, to: 32, weight: 0.038609787545908714}
+- {from: 23, to: 32, weight: -1.8266017910486898}
+- {from: 24, to: 32, weight: 0.36603134363969897}
+- {from: 1, to: 33, weight: -0.5308180694243517}
+- {from: 2, to: 33, weight: -0.2823531478005555}
+- {from: 3, to: 33, weight: -1.2314112794193177}
+- {from: 4, to: 33, weight: -0.8081992345887256}
+- {from: 5, to: 33, weight: -0.1213549789081878}
+- {from: 7, to: 33, weight: -1.15631504413146}
+- {from: 9, to: 33, weight: 2.916913672390393}
+- {from: 13, to: 33, weight: 0.19290473615067869}
+- {from: 16, to: 33, weight: 0.8241363081654132}
+- {from: 21, to: 33, weight: 0.17012691907871552}
+- {from: 23, to: 33, weight: 1.8199802234904654}
+- {from: 2, to: 34, weight: 1.4487212406955314}
+- {from: 4, to: 34, weight: -0.2630676273402614}
+- {from: 5, to: 34, weight: -1.1715781905017302}
+- {from: 9, to: 34, weight: -0.3348261247955149}
+- {from: 10, to: 34, weight: -0.3050275258613079}
+- {from: 14, to: 34, weight: -0.3579503067909964}
+- {from: 15, to: 34, weight: 0.43759732846519195}
+- {from: 16, to: 34, weight: -0.30447371482975294}
+- {from: 24, to: 34, weight: 1.2502956843837683}
+- {from: 1, to: 35, weight: 2.2454389875569634}
+- {from: 2, to: 35, weight: -2.1937880126491542}
+- {from: 3, to: 35, weight: -1.2334790803946474}
+- {from: 4, to: 35, weight: -1.9307581046604472}
+- {from: 5, to: 35, weight: -0.3524406250201912}
+- {from: 6, to: 35, weight: -1.0479739384015878}
+- {from: 9, to: 35, weight: -3.2203830976864563}
+- {from: 10, to: 35, weight: 0.9763541641229285}
+- {from: 13, to: 35, weight: 0.44797006462450467}
+- {from: 14, to: 35, weight: 0.09089546212301325}
+- {from: 15, to: 35, weight: 0.5044967559923286}
+- {from: 17, to: 35, weight: 0.12579490587605108}
+- {from: 20, to: 35, weight: 1.4331629866810436}
+- {from: 1, to: 36, weight: 1.5132052499903414}
+- {from: 2, to: 36, weight: 2.487442431183213}
+- {from: 4, to: 36, weight: -3.3214601883317774}
+- {from: 5, to: 36, weight: -3.6712939121543378}
+- {from: 9, to: 36, weight: -1.267808205952623}
+- {from: 10, to: 36, weight: 0.6820296496938422}
+- {from: 11, to: 36, weight: 0.5867394395318752}
+- {from: 12, to: 36, weight: 1.5869327542411322}
+- {from: 13, to: 36, weight: 1.4159149369344242}
+- {from: 17, to: 36, weight: -0.3081915569114485}
+- {from: 18, to: 36, weight: -0.28783627466583217}
+- {from: 19, to: 36, weight: -1.0987130774398206}
+- {from: 20, to: 36, weight: -1.3260589368163633}
