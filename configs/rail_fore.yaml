@@ -19,7 +19,7 @@ fitness:
                                        # not the TC swing: a full fore swing is too slow
 cost:                                  # free growth first, costs once the leg walks
   neuron: {0: 0.0, 35: 0.02}
-  synapse: {0: 0.0, 35: 0.01}     # fore nets grew past 20 synapses at 0.005
+  synapse: {0: 0.0, 35: 0.005}
 population:
   size: 30
   pressure: 0.55
