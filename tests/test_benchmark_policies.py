@@ -40,6 +40,10 @@ needs_cma = pytest.mark.skipif(
 )
 """For the policies that tune with CMA-ES (the rest need no peer package)."""
 
+SAME_AS_ENGINE = pytest.mark.slow
+"""The policy through the benchmark adapter: tests/test_evo_policies.py tests the same logic
+in the engine in the default run, so these run with the slow tests only."""
+
 
 def run_ens3(settings: Ens3Settings, budget: int, seed: int) -> RunResult:
     """One benchmark run of ENS3 with ``settings`` on the kinematic task, in this process."""
@@ -113,6 +117,7 @@ def test_the_shipped_config_is_the_benchmarks_ens3_cost_restart_tune_on_the_rail
     assert config == run_config(TASKS["rail:hind"], method.options, config.seed, budget=900)
 
 
+@SAME_AS_ENGINE
 def test_ramped_costs_charge_each_generation_its_share_of_the_structural_search(
     monkeypatch,
 ) -> None:
@@ -149,6 +154,7 @@ def test_ramped_costs_charge_each_generation_its_share_of_the_structural_search(
     assert seen[-1][1], "the run ended in the parameter phase, at full costs"
 
 
+@SAME_AS_ENGINE
 def test_a_restart_comes_exactly_when_the_best_since_the_last_one_has_stalled(
     monkeypatch,
 ) -> None:
@@ -173,6 +179,7 @@ def test_a_restart_comes_exactly_when_the_best_since_the_last_one_has_stalled(
     assert restarted == expected
 
 
+@SAME_AS_ENGINE
 def test_restart_replaces_a_stalled_population_by_a_fresh_start_and_keeps_the_best_seen(
     monkeypatch,
 ) -> None:
@@ -248,6 +255,7 @@ def test_a_larger_generation_zero_samples_more_start_nets_then_shrinks() -> None
     assert wide.trials_used == plain.trials_used == 120
 
 
+@SAME_AS_ENGINE
 def test_parameter_phase_changes_weights_only_after_its_start() -> None:
     """parameter_phase: the run is the plain one until the switch to the parameters-only
     mode; after it no net of a new size appears (weights and biases vary only), and the
@@ -293,6 +301,7 @@ def test_parameter_sigma_end_shrinks_the_steps_geometrically_over_the_phase(monk
     assert result.trials_used == 300
 
 
+@SAME_AS_ENGINE
 def test_islands_merge_into_one_population_when_the_parameter_phase_begins(monkeypatch) -> None:
     """merge_islands: both islands live until the parameter phase; from its first
     generation on there is one population, and the budget is still used exactly."""
@@ -315,6 +324,7 @@ def test_islands_merge_into_one_population_when_the_parameter_phase_begins(monke
 
 
 @needs_cma
+@SAME_AS_ENGINE
 def test_cma_phase_tunes_the_recorded_best_net_with_its_structure_fixed(monkeypatch) -> None:
     """parameter_optimizer 'cma': from the switch on, every net is the recorded best net
     of that moment with other weights and biases (same neurons, same synapses), the
