@@ -111,6 +111,9 @@ class TrialResult:
     alternation: float = 0.0
     """Share of the time neighbouring legs are in opposite phases (:func:`sim.gait.alternation`;
     0 for a single leg)."""
+    alternation_beyond_chance: float = 0.0
+    """alternation less what legs with unrelated phases score
+    (:func:`sim.gait.alternation_beyond_chance`; 0 for a single leg)."""
     gait: GaitReport | None = None
     """Per-leg stepping statistics and coordination indices of the counted steps."""
     stance: np.ndarray | None = None
@@ -137,6 +140,7 @@ class TrialResult:
             "tc_amplitude": self.tc_amplitude,
             "paced_distance": self.paced_distance,
             "alternation": self.alternation,
+            "alternation_beyond_chance": self.alternation_beyond_chance,
             "fallen": float(self.fallen),
             "stuck": float(self.stuck),
             "failed": float(self.failed),
@@ -357,6 +361,7 @@ def _gait_terms(
     pace = pace_factor(result.step_frequency)
     result.paced_distance = result.carried_distance * pace
     result.alternation = result.gait.alternation or 0.0
+    result.alternation_beyond_chance = result.gait.alternation_beyond_chance or 0.0
     if len(angles):
         used = (angles.max(axis=0) - angles.min(axis=0)) / (world.joint_high - world.joint_low)
         result.joint_amplitude = float(np.mean(used))

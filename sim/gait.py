@@ -50,6 +50,8 @@ class GaitReport:
     wave_index: float | None = None
     alternation: float | None = None
     """Share of the time neighbouring legs are in opposite phases (:func:`alternation`)."""
+    alternation_beyond_chance: float | None = None
+    """Alternation less what unrelated legs would score (:func:`alternation_beyond_chance`)."""
 
     def as_dict(self) -> dict:
         return {
@@ -59,6 +61,7 @@ class GaitReport:
             "tripod_index": self.tripod_index,
             "wave_index": self.wave_index,
             "alternation": self.alternation,
+            "alternation_beyond_chance": self.alternation_beyond_chance,
         }
 
 
@@ -131,6 +134,7 @@ def gait_of_stance(stance: np.ndarray, legs: Sequence[str], dt: float) -> GaitRe
         tripod_index=coordination_index(phase, TRIPOD),
         wave_index=coordination_index(phase, WAVE),
         alternation=alternation(stance, legs, frequency, duty),
+        alternation_beyond_chance=alternation_beyond_chance(stance, legs, frequency, duty),
     )
 
 
@@ -153,21 +157,58 @@ def alternation(
     ``frequency`` and ``duty`` are the legs' step frequencies and duty factors
     (:func:`gait_of_stance` has them already).
     """
+    pairs = _neighbour_pairs(stance, legs, frequency, duty)
+    return float(np.mean([weight * share for share, _, weight in pairs])) if pairs else None
+
+
+def alternation_beyond_chance(
+    stance: np.ndarray,
+    legs: Sequence[str],
+    frequency: Mapping[str, float],
+    duty: Mapping[str, float],
+) -> float | None:
+    """:func:`alternation` less what legs with unrelated phases would score: per pair,
+    (share - chance) / (1 - chance), where chance = d_a (1 - d_b) + d_b (1 - d_a) is the
+    share in which exactly one of two independent legs with these duty factors stands;
+    weighted and averaged as :func:`alternation`. 1 for the tripod at duty 0.5, about 0
+    for legs stepping at rates of their own, -1 for neighbours in step at duty 0.5: it
+    tells coordination from chance, which alternation (0.5 for unrelated legs) does not."""
+    pairs = _neighbour_pairs(stance, legs, frequency, duty)
+    if not pairs:
+        return None
+    gains = [
+        weight * (share - chance) / (1.0 - chance) if chance < 1.0 else 0.0
+        for share, chance, weight in pairs
+    ]
+    return float(np.mean(gains))
+
+
+def _neighbour_pairs(
+    stance: np.ndarray,
+    legs: Sequence[str],
+    frequency: Mapping[str, float],
+    duty: Mapping[str, float],
+) -> list[tuple[float, float, float]]:
+    """(share of samples with exactly one leg in stance, that share for independent legs,
+    product of the two legs' stepping weights) for each neighbouring pair present."""
     stance = np.asarray(stance, dtype=bool)
     stance = stance[:, None] if stance.ndim == 1 else stance
     if not len(stance):
-        return None
+        return []
     column = {leg: k for k, leg in enumerate(legs)}
     weight = {
         leg: min(1.0, frequency[leg] / STEPPING) * 4.0 * duty[leg] * (1.0 - duty[leg])
         for leg in legs
     }
-    shares = [
-        float(np.mean(stance[:, column[a]] ^ stance[:, column[b]])) * weight[a] * weight[b]
+    return [
+        (
+            float(np.mean(stance[:, column[a]] ^ stance[:, column[b]])),
+            duty[a] * (1.0 - duty[b]) + duty[b] * (1.0 - duty[a]),
+            weight[a] * weight[b],
+        )
         for a, b in IPSILATERAL_PAIRS + CONTRALATERAL_PAIRS
         if a in column and b in column
     ]
-    return float(np.mean(shares)) if shares else None
 
 
 def step_frequency(stance: np.ndarray, dt: float) -> float:

@@ -106,3 +106,20 @@ def test_alternation_grades_what_the_tripod_index_cannot():
     assert 0.4 < half < 0.8
     # exactly one down 2 x 0.2 of a cycle, each leg weighted about 4 x 0.8 x 0.2
     assert 0.1 < long_stance < 0.4 * 0.64**2 + 0.02
+
+
+def test_alternation_beyond_chance_tells_coordination_from_legs_stepping_on_their_own():
+    """Tripod 1, neighbours in step -1, and legs at unrelated rates about 0, where plain
+    alternation gives them about 0.5 (the hexapod of docs/thesis_method.md section 5)."""
+    tripod = analyse_gait(pattern(TRIPOD), LEGS, dt=0.025)
+    in_step = analyse_gait(pattern(dict.fromkeys(LEGS, 0.0)), LEGS, dt=0.025)
+    # six legs with periods of 31-47 samples (0.85-1.3 steps/s), duty 0.5, 60 s
+    t = np.arange(2400)
+    periods = dict(zip(LEGS, (31, 37, 41, 43, 47, 34), strict=True))
+    own = np.column_stack([(t / periods[leg]) % 1.0 < 0.5 for leg in LEGS])
+    unrelated = analyse_gait(own, LEGS, dt=0.025)
+    assert tripod.alternation_beyond_chance == pytest.approx(1.0, abs=0.03)
+    assert in_step.alternation_beyond_chance == pytest.approx(-1.0, abs=0.03)
+    assert unrelated.alternation == pytest.approx(0.5, abs=0.06)
+    assert abs(unrelated.alternation_beyond_chance) < 0.1
+    assert analyse_gait(np.ones((400, 6), dtype=bool), LEGS, dt=0.1).alternation_beyond_chance == 0
