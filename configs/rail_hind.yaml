@@ -15,7 +15,8 @@ seed: 1
 generations: 50
 fitness:
   paced_distance: {0: 0.2, 15: 1.0}   # little reward for moving forward at first ...
-  tc_amplitude: {0: 0.5, 15: 0.02}     # ... a high one for swinging the leg, then little
+  smooth_oscillation: {0: 0.5, 15: 0.0}  # ... a high one for smooth oscillation (2.1.4);
+                                       # the TC-swing reward left 2 of 5 seeds waving
   jerk: -0.3                           # smooth: square flips every step cost
 cost:                                  # free growth first, costs once the leg walks
   neuron: {0: 0.0, 35: 0.02}
