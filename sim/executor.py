@@ -113,7 +113,7 @@ class TrialResult:
     0 for a single leg)."""
     alternation_beyond_chance: float = 0.0
     """alternation less what legs with unrelated phases score
-    (:func:`sim.gait.alternation_beyond_chance`; 0 for a single leg)."""
+    (:func:`sim.gait.alternation`; 0 for a single leg)."""
     gait: GaitReport | None = None
     """Per-leg stepping statistics and coordination indices of the counted steps."""
     stance: np.ndarray | None = None

@@ -51,7 +51,7 @@ class GaitReport:
     alternation: float | None = None
     """Share of the time neighbouring legs are in opposite phases (:func:`alternation`)."""
     alternation_beyond_chance: float | None = None
-    """Alternation less what unrelated legs would score (:func:`alternation_beyond_chance`)."""
+    """Alternation less what unrelated legs would score (:func:`alternation`)."""
 
     def as_dict(self) -> dict:
         return {
@@ -126,6 +126,7 @@ def gait_of_stance(stance: np.ndarray, legs: Sequence[str], dt: float) -> GaitRe
             value = phase_difference(stance[:, column[a]], stance[:, column[b]])
             if value is not None:
                 phase[f"{a}-{b}"] = value
+    shares, beyond_chance = alternation(stance, legs, frequency, duty)
     return GaitReport(
         legs=legs,
         step_frequency=frequency,
@@ -133,8 +134,8 @@ def gait_of_stance(stance: np.ndarray, legs: Sequence[str], dt: float) -> GaitRe
         phase=phase,
         tripod_index=coordination_index(phase, TRIPOD),
         wave_index=coordination_index(phase, WAVE),
-        alternation=alternation(stance, legs, frequency, duty),
-        alternation_beyond_chance=alternation_beyond_chance(stance, legs, frequency, duty),
+        alternation=shares,
+        alternation_beyond_chance=beyond_chance,
     )
 
 
@@ -143,44 +144,35 @@ def alternation(
     legs: Sequence[str],
     frequency: Mapping[str, float],
     duty: Mapping[str, float],
-) -> float | None:
-    """Mean over neighbouring pairs (ipsilateral and contralateral) of the share of samples
-    in which exactly one of the two legs is in stance, scaled for each leg by how much it
-    steps (``min(1, f / STEPPING)``) and how evenly it divides its time between swing and
-    stance (``4 d (1 - d)`` for duty factor ``d``); None without such a pair.
+) -> tuple[float | None, float | None]:
+    """(alternation, alternation beyond chance) over the neighbouring pairs (ipsilateral and
+    contralateral); (None, None) without such a pair. ``frequency`` and ``duty`` are the
+    legs' step frequencies and duty factors (:func:`gait_of_stance` has them already).
 
-    1 when every neighbour swings while the other stands (the tripod at duty factor 0.5),
-    0 when neighbours step together or legs stand all the time; low for a body resting on
-    one tripod with the other lifted, even if the lifted legs touch down now and then
-    (evolution found both); about 0.5 for unrelated legs stepping at duty 0.5. Unlike the
-    tripod index it is graded for irregular patterns, so evolution can climb it.
-    ``frequency`` and ``duty`` are the legs' step frequencies and duty factors
-    (:func:`gait_of_stance` has them already).
+    Alternation: the mean of the share of samples in which exactly one of the two legs is
+    in stance, scaled for each leg by how much it steps (``min(1, f / STEPPING)``) and how
+    evenly it divides its time between swing and stance (``4 d (1 - d)`` for duty factor
+    ``d``). 1 when every neighbour swings while the other stands (the tripod at duty factor
+    0.5), 0 when neighbours step together or legs stand all the time; low for a body
+    resting on one tripod with the other lifted, even if the lifted legs touch down now
+    and then (evolution found both); about 0.5 for unrelated legs stepping at duty 0.5.
+    Unlike the tripod index it is graded for irregular patterns, so evolution can climb it.
+
+    Beyond chance: per pair (share - chance) / (1 - chance), where chance = d_a (1 - d_b)
+    + d_b (1 - d_a) is the share in which exactly one of two independent legs with these
+    duty factors stands, weighted and averaged the same way. 1 for the tripod at duty 0.5,
+    about 0 for legs stepping at rates of their own, -1 for neighbours in step at duty 0.5:
+    it tells coordination from chance, which alternation does not.
     """
     pairs = _neighbour_pairs(stance, legs, frequency, duty)
-    return float(np.mean([weight * share for share, _, weight in pairs])) if pairs else None
-
-
-def alternation_beyond_chance(
-    stance: np.ndarray,
-    legs: Sequence[str],
-    frequency: Mapping[str, float],
-    duty: Mapping[str, float],
-) -> float | None:
-    """:func:`alternation` less what legs with unrelated phases would score: per pair,
-    (share - chance) / (1 - chance), where chance = d_a (1 - d_b) + d_b (1 - d_a) is the
-    share in which exactly one of two independent legs with these duty factors stands;
-    weighted and averaged as :func:`alternation`. 1 for the tripod at duty 0.5, about 0
-    for legs stepping at rates of their own, -1 for neighbours in step at duty 0.5: it
-    tells coordination from chance, which alternation (0.5 for unrelated legs) does not."""
-    pairs = _neighbour_pairs(stance, legs, frequency, duty)
     if not pairs:
-        return None
+        return None, None
+    plain = [weight * share for share, _, weight in pairs]
     gains = [
         weight * (share - chance) / (1.0 - chance) if chance < 1.0 else 0.0
         for share, chance, weight in pairs
     ]
-    return float(np.mean(gains))
+    return float(np.mean(plain)), float(np.mean(gains))
 
 
 def _neighbour_pairs(
