@@ -114,6 +114,9 @@ class TrialResult:
     alternation_beyond_chance: float = 0.0
     """alternation less what legs with unrelated phases score
     (:func:`sim.gait.alternation`; 0 for a single leg)."""
+    frequency_spread: float = 0.0
+    """Spread of the legs' step frequencies (:func:`sim.gait.frequency_spread`; 0 for a
+    single leg); a penalty that pulls the legs to one rate."""
     gait: GaitReport | None = None
     """Per-leg stepping statistics and coordination indices of the counted steps."""
     stance: np.ndarray | None = None
@@ -141,6 +144,7 @@ class TrialResult:
             "paced_distance": self.paced_distance,
             "alternation": self.alternation,
             "alternation_beyond_chance": self.alternation_beyond_chance,
+            "frequency_spread": self.frequency_spread,
             "fallen": float(self.fallen),
             "stuck": float(self.stuck),
             "failed": float(self.failed),
@@ -362,6 +366,7 @@ def _gait_terms(
     result.paced_distance = result.carried_distance * pace
     result.alternation = result.gait.alternation or 0.0
     result.alternation_beyond_chance = result.gait.alternation_beyond_chance or 0.0
+    result.frequency_spread = result.gait.frequency_spread or 0.0
     if len(angles):
         used = (angles.max(axis=0) - angles.min(axis=0)) / (world.joint_high - world.joint_low)
         result.joint_amplitude = float(np.mean(used))

@@ -52,6 +52,8 @@ class GaitReport:
     """Share of the time neighbouring legs are in opposite phases (:func:`alternation`)."""
     alternation_beyond_chance: float | None = None
     """Alternation less what unrelated legs would score (:func:`alternation`)."""
+    frequency_spread: float | None = None
+    """How far the legs' step frequencies differ (:func:`frequency_spread`)."""
 
     def as_dict(self) -> dict:
         return {
@@ -62,6 +64,7 @@ class GaitReport:
             "wave_index": self.wave_index,
             "alternation": self.alternation,
             "alternation_beyond_chance": self.alternation_beyond_chance,
+            "frequency_spread": self.frequency_spread,
         }
 
 
@@ -136,7 +139,20 @@ def gait_of_stance(stance: np.ndarray, legs: Sequence[str], dt: float) -> GaitRe
         wave_index=coordination_index(phase, WAVE),
         alternation=shares,
         alternation_beyond_chance=beyond_chance,
+        frequency_spread=frequency_spread(frequency),
     )
+
+
+def frequency_spread(frequency: Mapping[str, float]) -> float | None:
+    """Coefficient of variation of the legs' step frequencies (standard deviation over
+    mean): 0 when every leg steps at one rate, which a fixed phase relation between legs
+    needs; 1 when no leg steps; None for fewer than two legs. Legs at rates of their own
+    (0.5 to 1.1 steps/s) score about 0.3."""
+    values = np.array([value for value in frequency.values() if np.isfinite(value)])
+    if len(values) < 2:
+        return None
+    mean = values.mean()
+    return float(values.std() / mean) if mean > 0 else 1.0
 
 
 def alternation(

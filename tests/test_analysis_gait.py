@@ -123,3 +123,18 @@ def test_alternation_beyond_chance_tells_coordination_from_legs_stepping_on_thei
     assert unrelated.alternation == pytest.approx(0.5, abs=0.06)
     assert abs(unrelated.alternation_beyond_chance) < 0.1
     assert analyse_gait(np.ones((400, 6), dtype=bool), LEGS, dt=0.1).alternation_beyond_chance == 0
+
+
+def test_frequency_spread_is_zero_at_one_rate_and_grows_with_the_legs_own_rates():
+    """A tripod (one rate) scores 0, legs at rates of their own score their coefficient of
+    variation, a standing body 1, and a single leg has none."""
+    t = np.arange(2400)
+    periods = dict(zip(LEGS, (31, 37, 41, 43, 47, 34), strict=True))
+    own = np.column_stack([(t / periods[leg]) % 1.0 < 0.5 for leg in LEGS])
+    rates = 1.0 / (0.025 * np.array(list(periods.values())))
+    assert analyse_gait(pattern(TRIPOD), LEGS, dt=0.025).frequency_spread == pytest.approx(0, abs=0.01)
+    assert analyse_gait(own, LEGS, dt=0.025).frequency_spread == pytest.approx(
+        rates.std() / rates.mean(), abs=0.02
+    )
+    assert analyse_gait(np.ones((400, 6), dtype=bool), LEGS, dt=0.1).frequency_spread == 1.0
+    assert analyse_gait(own[:, :1], LEGS[:1], dt=0.025).frequency_spread is None
