@@ -132,7 +132,9 @@ def test_frequency_spread_is_zero_at_one_rate_and_grows_with_the_legs_own_rates(
     periods = dict(zip(LEGS, (31, 37, 41, 43, 47, 34), strict=True))
     own = np.column_stack([(t / periods[leg]) % 1.0 < 0.5 for leg in LEGS])
     rates = 1.0 / (0.025 * np.array(list(periods.values())))
-    assert analyse_gait(pattern(TRIPOD), LEGS, dt=0.025).frequency_spread == pytest.approx(0, abs=0.01)
+    assert analyse_gait(pattern(TRIPOD), LEGS, dt=0.025).frequency_spread == pytest.approx(
+        0, abs=0.01
+    )
     assert analyse_gait(own, LEGS, dt=0.025).frequency_spread == pytest.approx(
         rates.std() / rates.mean(), abs=0.02
     )

@@ -9,7 +9,7 @@ import importlib.util
 import sys
 
 import pytest
-from conftest import assert_same_run, log_without_seconds
+from conftest import assert_same_run, kill_and_resume, log_without_seconds
 
 from evo.api import evolve, resume, run_status
 from evo.config import RunConfig
@@ -267,6 +267,22 @@ def test_a_run_stopped_in_the_cma_phase_resumes_to_the_same_result(tmp_path):
     _, part = RunStore.open(tmp_path / "part")
     assert part.policy.used == full.policy.used
     assert part.policy.result_fitness == full.policy.result_fitness
+
+
+@needs_cma
+def test_a_policy_run_killed_with_sigkill_in_the_cma_phase_resumes_to_the_same_result(tmp_path):
+    """kill -9 mid-phase (no chance to save anything on the way out), then --resume: the
+    same nets and the same result as the run that was never interrupted."""
+    full, out_full = run(tmp_path, POLICIES, name="full")
+    starts = [line for line in events(out_full) if "CMA-ES on individual" in line]
+    phase = int(starts[0].split("generation ")[1].split(":")[0])
+    path = tmp_path / "full.yaml"
+    result = kill_and_resume(
+        path, tmp_path / "killed", after=phase + 1, generations=full.generation + 1
+    )
+    assert result.returncode == 0, result.stderr
+    assert_same_run(out_full, tmp_path / "killed", files=("best.yaml", "best-run.yaml"))
+    assert "resumed after generation" in (tmp_path / "killed" / "events.log").read_text()
 
 
 @needs_cma
