@@ -249,7 +249,7 @@ class Prune:
     final_share: float = option(0.0, min=0, max=1, live=False, schedulable=False)
     """With ``before_tuning``: most of the budget kept back to prune the best tuned net once
     more at the end (as ``share`` does without ``before_tuning``); 0: off."""
-    final_tolerance: float = option(0.0, min=0, max=1, live=False, schedulable=False)
+    final_tolerance: float = option(0.0, min=0, max=1, schedulable=False)
     """The tolerance of the pruning at the end after ``before_tuning`` (0: only removals
     that cost the tuned net nothing on its own trials)."""
 
@@ -267,7 +267,7 @@ class Budget:
 
 @dataclass(frozen=True, kw_only=True)
 class Restart:
-    after: int = option(0, min=0, max=MAX_GENERATIONS, live=False, schedulable=False)
+    after: int = option(0, min=0, max=MAX_GENERATIONS, schedulable=False)
     """If > 0: when the best raw fitness since the start (or the last restart) has not
     improved for this many generations, the population is replaced by a fresh start
     population (the seeds and varied copies, as generation 0, new ids); the best net seen
@@ -284,10 +284,10 @@ class ParameterPhase:
     """Who tunes: 'ens3' (the engine in parameters-only mode) or 'cma': CMA-ES (pycma, the
     optional extra ``compare``) on the weights and biases of the best net recorded, its
     structure fixed, from its own values; each CMA-ES generation is a run generation."""
-    sigma: float = option(0.0, min=0, max=LIMIT, live=False, schedulable=False)
+    sigma: float = option(0.0, min=0, max=LIMIT, schedulable=False)
     """If > 0: the phase's weight sigma ('ens3'), or CMA-ES's initial step size ('cma', 0:
     0.3); 0: ``variation.weight.sigma`` unchanged."""
-    sigma_end: float = option(0.0, min=0, max=LIMIT, live=False, schedulable=False)
+    sigma_end: float = option(0.0, min=0, max=LIMIT, schedulable=False)
     """If > 0 (optimizer 'ens3'): the weight sigma falls geometrically over the phase to
     this, the bias sigma by the same factor; 0: constant."""
     merge_islands: bool = option(False, live=False)

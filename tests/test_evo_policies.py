@@ -179,6 +179,36 @@ def test_a_stalled_population_is_replaced_by_a_fresh_start_population(tmp_path):
     assert state.policy.restarts == len(restarts)
 
 
+def test_restart_patience_is_live_but_policies_cannot_be_switched_on_mid_run(tmp_path):
+    """control.yaml may shorten restart.after in a run with restarts (logged, restarts
+    follow); in a plain run, turning restarts on is refused with an event naming the key."""
+    state, out = run(tmp_path, "generations: 6\npopulation: {size: 4}\nrestart: {after: 100}\n")
+    assert state.policy.restarts == 0
+    control = (out / "control.yaml").read_text()
+    assert "after: 100" in control
+    (out / "control.yaml").write_text(
+        control.replace("after: 100", "after: 1").replace("generations: 6", "generations: 40")
+    )
+    state = resume(out)
+    assert "generation 6: control.yaml: restart.after: 100 -> 1" in events(out)
+    assert state.policy.restarts >= 1
+    assert all(
+        int(line.split("generation ")[1].split(":")[0]) >= 6
+        for line in events(out)
+        if ": restart " in line
+    )
+
+    plain, out = run(tmp_path, "generations: 3\n", name="plain")
+    control = (out / "control.yaml").read_text()
+    (out / "control.yaml").write_text(
+        control.replace("after: 0", "after: 2").replace("generations: 3", "generations: 5")
+    )
+    plain = resume(out)
+    assert plain.policy is None and plain.config.restart.after == 0
+    ignored = [line for line in events(out) if "control.yaml ignored" in line]
+    assert len(ignored) == 1 and "restart.after" in ignored[0] and "switched on" in ignored[0]
+
+
 def test_the_ens3_parameter_phase_changes_weights_and_biases_only(tmp_path):
     """parameter_phase (ens3): from the generation the phase begins every child has its
     parent's structure; before it the structure evolves."""
