@@ -88,18 +88,25 @@ position relation is a loop through body and environment, not the loop's delay."
 
 
 # ---- results -------------------------------------------------------------------------
+class _Record:
+    """A result record whose JSON form is its fields in order (:func:`_fields_dict`)."""
+
+    def as_dict(self) -> dict[str, Any]:
+        return _fields_dict(self)
+
+
 @dataclass(frozen=True, kw_only=True)
-class BodyLoop:
+class BodyLoop(_Record):
     """(e) A motor's command against its joint's angle in the trial: where it turns."""
 
     motor: str
     sensor: str
-    switch_up: float | None
+    switch_up: float | None = None
     """Median angle (sensor value) at which the command crosses 0 upward."""
-    switch_down: float | None
-    travel: float | None
+    switch_down: float | None = None
+    travel: float | None = None
     """Median change of the angle per net step near the switches (the loop's delay)."""
-    width_steps: float | None
+    width_steps: float | None = None
     """|switch_up - switch_down| in units of ``travel``; None with fewer than two turns
     each way."""
 
@@ -113,7 +120,7 @@ class BodyLoop:
 
 
 @dataclass(frozen=True, kw_only=True)
-class OpenLoop:
+class OpenLoop(_Record):
     """The attractor with the sensors held under one condition."""
 
     condition: str
@@ -127,12 +134,9 @@ class OpenLoop:
     """Largest output range of a non-input neuron on the attractor."""
     oscillates: bool
 
-    def as_dict(self) -> dict[str, Any]:
-        return _fields_dict(self)
-
 
 @dataclass(frozen=True, kw_only=True)
-class ClosedLoop:
+class ClosedLoop(_Record):
     """Rhythm and phase relations of the intact trial (repeat 0)."""
 
     reference: str
@@ -151,12 +155,9 @@ class ClosedLoop:
     """Per motor: the correlation with the reference at that lag."""
     failed: bool
 
-    def as_dict(self) -> dict[str, Any]:
-        return _fields_dict(self)
-
 
 @dataclass(frozen=True, kw_only=True)
-class HysteresisElement:
+class HysteresisElement(_Record):
     """One neuron with positive self-feedback and the loop it makes alone."""
 
     neuron: str
@@ -164,10 +165,10 @@ class HysteresisElement:
     """Sum of the weights of its self synapses (every delay)."""
     gain: float
     """self_weight times the transfer function's steepest slope; the loop opens above 1."""
-    switch_up: float | None
+    switch_up: float | None = None
     """Sum of the other inputs at which the output jumps up (rising input)."""
-    switch_down: float | None
-    width: float | None
+    switch_down: float | None = None
+    width: float | None = None
     """switch_up - switch_down; None if the loop does not open."""
     trial_low: float | None = None
     """Lowest and highest sum of other inputs in the trial's counted steps."""
@@ -180,12 +181,9 @@ class HysteresisElement:
         """A hysteresis element: the loop opens and was measured (width > 0)."""
         return self.width is not None and self.width > 0
 
-    def as_dict(self) -> dict[str, Any]:
-        return _fields_dict(self)
-
 
 @dataclass(frozen=True, kw_only=True)
-class SensorEffect:
+class SensorEffect(_Record):
     """Paired change of stepping when one sensor (or kind) is held at its trial mean."""
 
     sensor: str
@@ -198,9 +196,6 @@ class SensorEffect:
     depends: bool
     failed: int = 0
     """Lesioned trials that failed (physics blow-up)."""
-
-    def as_dict(self) -> dict[str, Any]:
-        return _fields_dict(self)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -322,7 +317,6 @@ def analyse_mechanism(
         raise InputError(f"snapshots must be at least 0, got {snapshots}")
     if open_steps < 8:
         raise InputError(f"open_steps must be at least 8, got {open_steps}")
-    hidden, synapses = net.size
     settings = {
         "scenario": scenario,
         "steps": steps,
@@ -338,17 +332,14 @@ def analyse_mechanism(
     limits = {"steps": open_steps, "min_amplitude": min_amplitude, "min_period": min_period}
     open_loop = [held_open_loop(net, zero, ZERO, **limits)]
     if world is None:
-        elements = tuple(hysteresis_elements(net))
-        return Mechanism(
-            name=net.name or "(unnamed)",
-            world=None,
-            hidden=hidden,
-            synapses=synapses,
-            open_loop=tuple(open_loop),
+        return _mechanism(
+            net,
+            None,
+            settings,
+            open_loop,
             closed_loop=None,
-            hysteresis=elements,
+            hysteresis=tuple(hysteresis_elements(net)),
             sensors=(),
-            settings=settings,
         )
     from sim.world import pybullet_world
 
@@ -373,17 +364,36 @@ def analyse_mechanism(
                 net, trace.neurons[t, inputs], f"{RECORDED}@{t}", state=trace.neurons[t], **limits
             )
         )
+    return _mechanism(
+        net,
+        world,
+        settings,
+        open_loop,
+        closed_loop=(closed := closed_loop(intact[0], warmup)),
+        body_loop=body_loop(trace, closed.reference, warmup),
+        hysteresis=tuple(hysteresis_elements(net, trace=trace, warmup=warmup)),
+        sensors=tuple(sensor_dependence(net, trials, intact, min_effect=min_effect, warmup=warmup)),
+    )
+
+
+def _mechanism(
+    net: Net,
+    world: str | None,
+    settings: Mapping[str, Any],
+    open_loop: Sequence[OpenLoop],
+    **answers: Any,
+) -> Mechanism:
+    """The Mechanism of ``net`` in ``world``: its name and size, the settings, the open
+    loop and the other ``answers`` (with or without a world alike)."""
+    hidden, synapses = net.size
     return Mechanism(
         name=net.name or "(unnamed)",
         world=world,
         hidden=hidden,
         synapses=synapses,
         open_loop=tuple(open_loop),
-        closed_loop=(closed := closed_loop(intact[0], warmup)),
-        body_loop=body_loop(trace, closed.reference, warmup),
-        hysteresis=tuple(hysteresis_elements(net, trace=trace, warmup=warmup)),
-        sensors=tuple(sensor_dependence(net, trials, intact, min_effect=min_effect, warmup=warmup)),
         settings=settings,
+        **answers,
     )
 
 
@@ -472,14 +482,7 @@ def body_loop(trace: Any, motor: str, warmup: int) -> BodyLoop | None:
     up = np.flatnonzero((command[:-1] < 0) & (command[1:] >= 0)) + 1
     down = np.flatnonzero((command[:-1] >= 0) & (command[1:] < 0)) + 1
     if len(up) < 2 or len(down) < 2:
-        return BodyLoop(
-            motor=motor,
-            sensor=sensor,
-            switch_up=None,
-            switch_down=None,
-            travel=None,
-            width_steps=None,
-        )
+        return BodyLoop(motor=motor, sensor=sensor)
     turns = np.concatenate([up, down])
     travel = float(np.median(np.abs(angle[turns] - angle[turns - 1])))
     switch_up, switch_down = float(np.median(angle[up])), float(np.median(angle[down]))
@@ -566,16 +569,7 @@ def hysteresis_elements(
         gain = self_weight * LOOP_GAIN.get(neuron.transfer, 0.0)
         name = net.display_name(neuron.id)
         if gain <= 1.0:
-            found.append(
-                HysteresisElement(
-                    neuron=name,
-                    self_weight=self_weight,
-                    gain=gain,
-                    switch_up=None,
-                    switch_down=None,
-                    width=None,
-                )
-            )
+            found.append(HysteresisElement(neuron=name, self_weight=self_weight, gain=gain))
             continue
         alone = single_neuron(self_weight, bias=neuron.bias)
         alone = Net(
@@ -695,7 +689,7 @@ def sensor_dependence(
 
 # ---- many nets -------------------------------------------------------------------------
 @dataclass(frozen=True, kw_only=True)
-class Summary:
+class Summary(_Record):
     """The thesis-style counts over many nets."""
 
     nets: int
@@ -721,9 +715,6 @@ class Summary:
     hidden: tuple[float, int, int]
     """Hidden neurons: median, min, max."""
     synapses: tuple[float, int, int]
-
-    def as_dict(self) -> dict[str, Any]:
-        return _fields_dict(self)
 
 
 def summarise(mechanisms: Sequence[Mechanism]) -> Summary:
