@@ -71,6 +71,51 @@ class NeatSettings:
         return self.initial_connection if inputs * outputs <= 100 else self.initial_connection_large
 
 
+RESPONSE_GENE = {
+    "init_mean": 1.0,
+    "init_stdev": 0.0,
+    "init_type": "gaussian",
+    "max_value": 1.0,
+    "min_value": 1.0,
+    "mutate_power": 0.0,
+    "mutate_rate": 0.0,
+    "replace_rate": 0.0,
+}
+"""neat-python's response gene, held at 1 (an ENS3 neuron has no response factor)."""
+
+
+def float_gene(settings: NeatSettings, name: str) -> dict[str, Any]:
+    """The keys of a float gene set in ``settings`` (``bias``, ``weight``): a gaussian
+    start around 0, the range [-max, max], the mutation rates."""
+
+    def value(key: str) -> Any:
+        return getattr(settings, f"{name}_{key}")
+
+    high = value("max_value")
+    return {
+        "init_mean": 0.0,
+        "init_stdev": value("init_stdev"),
+        "init_type": "gaussian",
+        "max_value": high,
+        "min_value": -high,
+        **{key: value(key) for key in ("mutate_power", "mutate_rate", "replace_rate")},
+    }
+
+
+def gene_lines(settings: NeatSettings) -> str:
+    """The float genes' config lines, ``NAME_KEY = VALUE`` aligned (bias, response, weight)."""
+    genes = {
+        "bias": float_gene(settings, "bias"),
+        "response": RESPONSE_GENE,
+        "weight": float_gene(settings, "weight"),
+    }
+    return "\n".join(
+        f"{f'{name}_{key}':<21} = {value}"
+        for name, keys in genes.items()
+        for key, value in keys.items()
+    )
+
+
 def config_text(settings: NeatSettings, inputs: int, outputs: int, seed: int) -> str:
     """neat-python's config file for a net with this interface."""
     s = settings
@@ -103,30 +148,7 @@ activation_mutate_rate = 0.0
 aggregation_default   = sum
 aggregation_options   = sum
 aggregation_mutate_rate = 0.0
-bias_init_mean        = 0.0
-bias_init_stdev       = {s.bias_init_stdev}
-bias_init_type        = gaussian
-bias_max_value        = {s.bias_max_value}
-bias_min_value        = {-s.bias_max_value}
-bias_mutate_power     = {s.bias_mutate_power}
-bias_mutate_rate      = {s.bias_mutate_rate}
-bias_replace_rate     = {s.bias_replace_rate}
-response_init_mean    = 1.0
-response_init_stdev   = 0.0
-response_init_type    = gaussian
-response_max_value    = 1.0
-response_min_value    = 1.0
-response_mutate_power = 0.0
-response_mutate_rate  = 0.0
-response_replace_rate = 0.0
-weight_init_mean      = 0.0
-weight_init_stdev     = {s.weight_init_stdev}
-weight_init_type      = gaussian
-weight_max_value      = {s.weight_max_value}
-weight_min_value      = {-s.weight_max_value}
-weight_mutate_power   = {s.weight_mutate_power}
-weight_mutate_rate    = {s.weight_mutate_rate}
-weight_replace_rate   = {s.weight_replace_rate}
+{gene_lines(s)}
 enabled_default       = True
 enabled_mutate_rate   = 0.01
 
