@@ -88,6 +88,29 @@ def selection_rng(
     )
 
 
+def varied_child(
+    parent: Individual,
+    child_id: int,
+    generation: int,
+    config: RunConfig,
+    *,
+    island: int,
+    population_index: int | None = None,
+    allowed: SynapseRule | None = None,
+) -> Individual:
+    """A varied copy of ``parent`` born in ``generation`` on ``island``, drawn from the
+    child's own generator (``config`` resolved for ``generation``)."""
+    net = vary(
+        parent.net,
+        config.variation,
+        config.restrictions,
+        config.mode,
+        variation_rng(config.seed, generation, child_id, population_index),
+        allowed,
+    )
+    return Individual(id=child_id, net=net, parent=parent.id, born=generation, island=island)
+
+
 def initial_population(
     seeds: Sequence[Net],
     config: RunConfig,
@@ -111,17 +134,16 @@ def initial_population(
     next_id = first_id + len(members)
     while len(members) < resolved.population.size:
         source = members[(next_id - first_id) % len(seeds)]
-        net = vary(
-            source.net,
-            resolved.variation,
-            resolved.restrictions,
-            resolved.mode,
-            variation_rng(resolved.seed, generation, next_id, population_index),
-            allowed,
-        )
-        island = len(members) % islands
         members.append(
-            Individual(id=next_id, net=net, parent=source.id, born=generation, island=island)
+            varied_child(
+                source,
+                next_id,
+                generation,
+                resolved,
+                island=len(members) % islands,
+                population_index=population_index,
+                allowed=allowed,
+            )
         )
         next_id += 1
     return members
@@ -146,17 +168,15 @@ def reproduce(
     children = []
     for parent, k in zip(population, counts, strict=True):
         for _ in range(int(k) - 1):
-            net = vary(
-                parent.net,
-                config.variation,
-                config.restrictions,
-                config.mode,
-                variation_rng(config.seed, generation, next_id, population_index),
-                allowed,
-            )
             children.append(
-                Individual(
-                    id=next_id, net=net, parent=parent.id, born=generation, island=parent.island
+                varied_child(
+                    parent,
+                    next_id,
+                    generation,
+                    config,
+                    island=parent.island,
+                    population_index=population_index,
+                    allowed=allowed,
                 )
             )
             next_id += 1
