@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import argparse
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
 
 from analysis.bench import parse_settings
 from evo.evaluate import BACKENDS
@@ -186,3 +189,28 @@ def add_trial_options(
 def parse_weights(items: list[str]) -> dict[str, float] | None:
     """``--fitness TERM=WEIGHT`` strings as a weight mapping (None: the world's defaults)."""
     return parse_assignments(items, "--fitness", numbers=True) or None
+
+
+@dataclass(frozen=True)
+class TrialChoice:
+    """What the options of :func:`add_trial_options` choose in the command's world."""
+
+    scenarios: tuple[str, ...]
+    weights: dict[str, float] | None
+    """``--fitness`` (None: the world's defaults)."""
+    world_options: dict[str, Any]
+
+
+def read_trial_options(args: argparse.Namespace, nets: Mapping[str, Net]) -> TrialChoice:
+    """The scenarios, fitness weights and world options ``args`` name for ``nets`` in
+    ``args.world``, each checked against that world (one reader for every trial command)."""
+    from evo.netevaluator import check_nets_for_world, resolve_scenarios
+    from evo.tasks import check_fitness_terms, check_world
+    from sim.world_options import parse_world_options
+
+    check_world(args.world)
+    scenarios = resolve_scenarios(args.world, args.scenarios)
+    check_nets_for_world(nets, args.world)
+    weights = parse_weights(args.fitness)
+    check_fitness_terms(args.world, weights or ())
+    return TrialChoice(scenarios, weights, parse_world_options(args.world_option))

@@ -10,7 +10,7 @@ from evo.cli.args import (
     add_trial_options,
     check_trial_options,
     nets_and_world,
-    parse_weights,
+    read_trial_options,
 )
 
 
@@ -30,31 +30,26 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def evaluate_command(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
-    from evo.netevaluator import evaluate_nets, format_table, resolve_scenarios
-    from evo.tasks import check_fitness_terms
-    from sim.world_options import parse_world_options
+    from evo.netevaluator import evaluate_nets, format_table
 
     check_trial_options(args)
     nets, args.world = nets_and_world(args, args.nets)
-    world_options = parse_world_options(args.world_option)
-    weights = parse_weights(args.fitness)
-    check_fitness_terms(args.world, weights or ())
-    scenarios = resolve_scenarios(args.world, args.scenarios)
-    total = len(nets) * len(scenarios) * max(args.repeats, 0)
+    trials = read_trial_options(args, nets)
+    total = len(nets) * len(trials.scenarios) * max(args.repeats, 0)
     with tqdm(
         total=total, desc="evaluate", unit="trial", file=sys.stderr, disable=args.no_progress
     ) as bar:
         evaluation = evaluate_nets(
             nets,
             args.world,
-            scenarios=scenarios,
+            scenarios=trials.scenarios,
             repeats=args.repeats,
             steps=args.steps,
             warmup=args.warmup,
             noise=args.noise,
             seed=args.seed,
-            world_options=world_options,
-            weights=weights,
+            world_options=trials.world_options,
+            weights=trials.weights,
             jobs=args.jobs,
             backend=args.backend,
             scheduler=args.scheduler,

@@ -12,7 +12,7 @@ from evo.cli.args import (
     add_trial_options,
     check_trial_options,
     net_and_world,
-    parse_weights,
+    read_trial_options,
 )
 
 
@@ -45,12 +45,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def prune_command(args: argparse.Namespace) -> int:
     from evo.evaluate import Evaluator, TrialSettings
-    from evo.netevaluator import check_nets_for_world, resolve_scenarios
     from evo.prune import prune_net, trial_scorer
-    from evo.tasks import check_fitness_terms, check_world, option_items, task_terms
+    from evo.tasks import option_items, task_terms
     from nets import save_net
     from nets.errors import InputError
-    from sim.world_options import parse_world_options
 
     check_trial_options(args)  # jobs, trials, lengths, noise, seed
     if args.evaluations < 1:
@@ -60,21 +58,17 @@ def prune_command(args: argparse.Namespace) -> int:
             f"expected a number between 0 and 1, got {args.tolerance}", key="--tolerance"
         )
     net, args.world = net_and_world(args)
-    check_world(args.world)
-    scenarios = resolve_scenarios(args.world, args.scenarios)
-    check_nets_for_world({args.net: net}, args.world)
-    weights = parse_weights(args.fitness) or dict(task_terms(args.world)[1])
-    check_fitness_terms(args.world, weights)
-    world_options = parse_world_options(args.world_option)
+    trials = read_trial_options(args, {args.net: net})
+    weights = trials.weights or dict(task_terms(args.world)[1])
     with Evaluator(args.jobs, args.backend) as evaluator:
         settings = TrialSettings(
             world=args.world,
-            scenarios=scenarios,
+            scenarios=trials.scenarios,
             trials=args.trials,
             steps=args.steps,
             warmup=args.warmup,
             noise=args.noise,
-            world_options=option_items(world_options),
+            world_options=option_items(trials.world_options),
         )
         score = trial_scorer(
             evaluator, settings, weights=weights, seed=args.seed, generation=0, individual=0
