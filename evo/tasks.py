@@ -19,7 +19,7 @@ import threading
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 
@@ -30,8 +30,20 @@ from nets.worlds import world_spec
 from nets.yamlio import suggest
 
 
-class Task(Protocol):
-    """What the evaluator needs from a world."""
+@dataclass(frozen=True, kw_only=True)
+class TrialSpec:
+    """How long and how noisy one trial is, and whether its traces are recorded."""
+
+    steps: int
+    warmup: int
+    noise: float
+    seed: int
+    record: bool = False
+
+
+class Task:
+    """What the evaluator needs from a world: its fitness terms and one trial of a net
+    (each kind implements :meth:`trial`)."""
 
     terms: tuple[str, ...]
     """Names of the fitness terms a trial returns."""
@@ -48,7 +60,13 @@ class Task(Protocol):
         noise: float,
         seed: int,
         record: bool = False,
-    ) -> TrialOutcome: ...
+    ) -> TrialOutcome:
+        """One trial of ``net`` on ``scenario``: ``steps`` counted net steps after ``warmup``."""
+        spec = TrialSpec(steps=steps, warmup=warmup, noise=noise, seed=seed, record=record)
+        return self.trial(net, scenario, spec)
+
+    def trial(self, net: Net, scenario: str, spec: TrialSpec) -> TrialOutcome:
+        raise NotImplementedError
 
 
 @dataclass(frozen=True)
@@ -64,7 +82,7 @@ KINEMATIC_GROUND = {"flat": 0.0, "high-ground": 0.3, "low-ground": -0.3}
 """Scenarios of ``world: none``: the CTr angle below which the foot touches the ground."""
 
 
-class KinematicTask:
+class KinematicTask(Task):
     """``world: none`` (one leg) and ``none:hexapod`` (six legs under one body): no physics,
     a kinematic stand-in for tests and for looking at what evolution does with dynamics.
 
@@ -95,18 +113,9 @@ class KinematicTask:
         self.legs = legs
         self.support = support
 
-    def run_trial(
-        self,
-        net: Net,
-        scenario: str,
-        *,
-        steps: int,
-        warmup: int,
-        noise: float,
-        seed: int,
-        record: bool = False,
-    ) -> TrialOutcome:
-        rng = np.random.default_rng(seed)
+    def trial(self, net: Net, scenario: str, spec: TrialSpec) -> TrialOutcome:
+        steps, warmup, noise, record = spec.steps, spec.warmup, spec.noise, spec.record
+        rng = np.random.default_rng(spec.seed)
         ground = KINEMATIC_GROUND[scenario]
         controller = compile_net(net)
         controller.reset()
@@ -148,7 +157,7 @@ class KinematicTask:
 
 
 # ---- pybullet worlds -----------------------------------------------------------------
-class SimTask:
+class SimTask(Task):
     """A pybullet world of :mod:`sim`, built once, driven by :func:`sim.executor.run_trial`.
 
     The config's ``steps`` are counted after ``warmup``; the executor counts the warm-up
@@ -166,17 +175,7 @@ class SimTask:
         self.terms = sim_terms()
         self.default_weights = {"forward_distance": 1.0}
 
-    def run_trial(
-        self,
-        net: Net,
-        scenario: str,
-        *,
-        steps: int,
-        warmup: int,
-        noise: float,
-        seed: int,
-        record: bool = False,
-    ) -> TrialOutcome:
+    def trial(self, net: Net, scenario: str, spec: TrialSpec) -> TrialOutcome:
         if scenario not in self._scenarios:
             from scenarios import load_scenario
 
@@ -185,16 +184,16 @@ class SimTask:
             net,
             self._world,
             self._scenarios[scenario],
-            warmup + steps,
-            seed,
-            warmup=warmup,
-            noise=noise,
-            record=record,
+            spec.warmup + spec.steps,
+            spec.seed,
+            warmup=spec.warmup,
+            noise=spec.noise,
+            record=spec.record,
         )
         if result.failed:
             raise PhysicsFailure(result.failure or "the physics blew up")
         terms = {k: float(v) for k, v in result.fitness_terms.items()}
-        traces = trace_columns(result.trace) if record and result.trace is not None else None
+        traces = trace_columns(result.trace) if spec.record and result.trace is not None else None
         return TrialOutcome(terms=terms, traces=traces)
 
 
