@@ -146,8 +146,7 @@ def gait_of_stance(stance: np.ndarray, legs: Sequence[str], dt: float) -> GaitRe
 def frequency_spread(frequency: Mapping[str, float]) -> float | None:
     """Coefficient of variation of the legs' step frequencies (standard deviation over
     mean): 0 when every leg steps at one rate, which a fixed phase relation between legs
-    needs; 1 when no leg steps; None for fewer than two legs. Legs at rates of their own
-    (0.5 to 1.1 steps/s) score about 0.3."""
+    needs; 1 when no leg steps; None for fewer than two legs."""
     values = np.array([value for value in frequency.values() if np.isfinite(value)])
     if len(values) < 2:
         return None
