@@ -95,6 +95,22 @@ def check_semantics(config: RunConfig, *, file: str | Path) -> None:
             )
     check_fitness_terms(config.world, config.fitness, file=file, key="fitness")
     check_policies(config, file=file)
+    check_something_can_change(config, file=file)
+
+
+def check_something_can_change(config: RunConfig, *, file: str | Path) -> None:
+    """Refuse a single run whose seeds are all frozen: new synapses may not end in a
+    frozen neuron, so no change could ever reach a motor and every child would act as
+    its parent (a run that only measures evaluation noise)."""
+    if config.coevolution.enabled or not all(seed.frozen for seed in config.seeds):
+        return
+    raise InputError(
+        "every seed is frozen, and new synapses may not end in a frozen neuron, so "
+        "evolution could change nothing a motor sees; unfreeze a seed (a frozen seed "
+        "is for a co-evolution's legs, or beside a seed that evolves)",
+        file=file,
+        key="seeds",
+    )
 
 
 def resolve_seeds(config: RunConfig, *, file: str | Path) -> list[Net]:

@@ -23,6 +23,7 @@ CONFIG_CASES = [
     ("variation: {insert_neuron: {max_hidden: 1e9}}\n", "max_hidden: expected an integer between"),
     ("trial_timeout: 0\n", "trial_timeout: expected an integer between 1 and 86400"),
     ("trial_timeout: .nan\n", "trial_timeout: expected a finite integer, got nan"),
+    ("seeds: [{net: seed:empty, frozen: true}]\n", "seeds: every seed is frozen"),
 ]
 
 
