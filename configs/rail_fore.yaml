@@ -12,14 +12,14 @@ warmup: 20
 trials: 1
 noise: 0.02
 seed: 1
-generations: 50
+generations: 70
 fitness:
   paced_distance: {0: 0.2, 15: 1.0}   # little reward for moving forward at first ...
   smooth_oscillation: {0: 0.5, 15: 0.0}  # ... a high one for smooth oscillation (2.1.4);
                                        # not the TC swing: a full fore swing is too slow
-cost:                                  # free growth first, costs once the leg walks
-  neuron: {0: 0.0, 35: 0.02}
-  synapse: {0: 0.0, 35: 0.005}
+cost:                                  # free growth first, costs once the leg walks,
+  neuron: {0: 0.0, 45: 0.02}           # raised for the synapses late (the fore nets grew
+  synapse: {0: 0.0, 45: 0.005, 55: 0.015}   # past 20 synapses at 0.005 alone)
 population:
   size: 30
   pressure: 0.55
@@ -31,4 +31,5 @@ variation:
   insert_neuron: {probability: 0.04, connectivity: 0.5, max_hidden: 3, sigma: 1.5}
   delete_synapse: {probability: 0.04}
   delete_neuron: {probability: 0.04}
+mode: {0: structure, 62: parameters}   # the thesis: structure, then its parameters alone
 prune: {evaluations: 60, tolerance: 0.05}   # the best net, pruned: best-pruned.yaml
