@@ -38,16 +38,7 @@ from evo.evaluate import (
     trial_seed,
 )
 from evo.islands import breed, island_best, on_islands
-from evo.policies import (
-    BREED,
-    RESTART,
-    TUNE,
-    OnEvaluation,
-    Policies,
-    PolicyState,
-    check_policies,
-    uses_policies,
-)
+from evo.policies import BREED, RESTART, TUNE, OnEvaluation, Policies, PolicyState, uses_policies
 from evo.population import Individual, initial_population
 from evo.prune import PruneResult, config_scorer, prune_net
 from evo.setup import Prepared, check_semantics
@@ -549,8 +540,7 @@ class Evolution:
             return
         try:
             new = apply_control(self.store.control, state.base_config)
-            check_semantics(new, file=self.store.control)
-            check_policies(new, file=self.store.control)
+            check_semantics(new, file=self.store.control)  # the policy checks included
             if state.policy is None and uses_policies(new):
                 raise InputError(
                     "search policies cannot be switched on in a run started without them",
