@@ -210,19 +210,85 @@ def run_trial(
     ``noise`` None keeps the world's default. ``on_step(world, t)`` is called after each
     net step (rendering frames); leave it None in evolution.
     """
-    if steps <= 0 or warmup < 0 or warmup >= steps:
-        raise InputError(f"need steps > warmup >= 0, got steps {steps}, warmup {warmup}")
+    _check_steps(steps, warmup)
     if isinstance(world, str):
         world = shared_world(world)
     compiled = net if isinstance(net, CompiledNet) else compile_net(net)
     check_interface(compiled.net, world)
+    update = world.update
+
+    def control(t: int) -> np.ndarray:
+        return update(compiled)  # sense -> net step -> act, one compiled call and a servo call
+
+    recorded = compiled if record else None
+    return _run(
+        control,
+        world,
+        scenario,
+        steps,
+        seed,
+        warmup,
+        physics_steps_per_net_step,
+        noise,
+        recorded,
+        on_step,
+        compiled.reset,
+    )
+
+
+def _check_steps(steps: int, warmup: int) -> None:
+    if steps <= 0 or warmup < 0 or warmup >= steps:
+        raise InputError(f"need steps > warmup >= 0, got steps {steps}, warmup {warmup}")
+
+
+def run_pattern(
+    pattern: Callable[[int], np.ndarray],
+    world: World | str,
+    scenario: Scenario | ResolvedScenario | str | None = None,
+    steps: int = 1000,
+    seed: Seed = 0,
+    *,
+    warmup: int = 20,
+    noise: float | None = 0.02,
+) -> TrialResult:
+    """An open-loop motor pattern (``pattern(t)``: the motor vector of net step ``t``, as
+    in :mod:`sim.patterns`) measured exactly as a net's trial is: the physical reference for
+    what a gait's figures can reach in a world."""
+    _check_steps(steps, warmup)
+    if isinstance(world, str):
+        world = shared_world(world)
+    act = world.act
+
+    def control(t: int) -> np.ndarray:
+        motors = np.asarray(pattern(t), dtype=np.float64)
+        act(motors)
+        return motors
+
+    return _run(control, world, scenario, steps, seed, warmup, None, noise, None, None, None)
+
+
+def _run(
+    control: Callable[[int], np.ndarray],
+    world: World,
+    scenario: Scenario | ResolvedScenario | str | None,
+    steps: int,
+    seed: Seed,
+    warmup: int,
+    physics_steps_per_net_step: int | None,
+    noise: float | None,
+    recorded: CompiledNet | None,
+    on_step,
+    reset_controller: Callable[[], None] | None,
+) -> TrialResult:
+    """One trial of ``control`` (motor vector of step t, already sent to the servos)."""
     if physics_steps_per_net_step is None:
         physics_steps_per_net_step = world.physics_steps_per_net_step
     if isinstance(scenario, str):
         scenario = load_scenario(scenario)
     rng = trial_rng(seed)
     world.reset(scenario, rng, noise=noise)
-    compiled.reset()
+    if reset_controller is not None:
+        reset_controller()
     assert world.scenario is not None and world.terrain is not None
     result = TrialResult(
         world=world.name,
@@ -231,9 +297,9 @@ def run_trial(
         warmup=warmup,
         net_dt=world.options.time_step * physics_steps_per_net_step,
     )
-    trace = Trace.allocate(world, compiled, steps) if record else None
+    trace = Trace.allocate(world, recorded, steps) if recorded is not None else None
     try:
-        _loop(compiled, world, result, trace, physics_steps_per_net_step, on_step)
+        _loop(control, world, result, trace, recorded, physics_steps_per_net_step, on_step)
     except p.error as err:  # a broken simulation is a failed trial, never a crash
         result.failed, result.failure = True, f"pybullet error: {err}"
     if result.failed:
@@ -245,18 +311,19 @@ def run_trial(
 
 
 def _loop(
-    compiled: CompiledNet,
+    control: Callable[[int], np.ndarray],
     world: World,
     result: TrialResult,
     trace: Trace | None,
+    recorded: CompiledNet | None,
     physics_steps: int,
     on_step,
 ) -> None:
     recording = TrialRecording.start(world, result.steps, physics_steps)
-    update, advance, keep = world.update, world.step, recording.keep
+    advance, keep = world.step, recording.keep
     logged = 0
     for t in range(result.steps):
-        motors = update(compiled)  # sense -> net step -> act, one compiled call and a servo call
+        motors = control(t)
         if not _finite(motors):  # a NaN target would blow the physics up: the net failed
             result.failed = True
             result.failure = NET_FAILURE
@@ -268,7 +335,7 @@ def _loop(
             break
         logged = t + 1
         if trace is not None:
-            trace.record(t, world, compiled, motors)
+            trace.record(t, world, recorded, motors)
         if on_step is not None:
             on_step(world, t)
     result.steps_run = t + 1

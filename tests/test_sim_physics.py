@@ -8,7 +8,8 @@ import pytest
 from nets.interface import HEXAPOD_LEGS
 from scenarios import load_scenario
 from sim import make_world
-from sim.patterns import hold, leg_step, tripod
+from sim.executor import run_pattern
+from sim.patterns import HEXAPOD_SWING_CTR, hold, leg_step, tripod
 
 PERIOD = 20  # net steps per step cycle (2 s)
 
@@ -80,6 +81,42 @@ def test_hexapod_open_loop_tripod_moves_forward(hexapod):
     distance, states = drive(hexapod, lambda t: tripod(t / PERIOD, HEXAPOD_LEGS), 140)
     assert distance > 0.03
     assert states[-1][0][2] > 0.5 * hexapod.start_height  # still upright
+
+
+def test_an_open_loop_tripod_within_the_servos_reach_is_measured_as_a_carried_tripod():
+    """The hexapod targets are physically reachable, and the one stance detector reads a
+    real tripod as one: every leg at the pattern's 0.5 steps/s, the tripods in antiphase,
+    the body held at standing height, none standing more than 80 % of the time."""
+    world = make_world("hexapod")
+    try:
+        result = run_pattern(
+            lambda t: tripod(t / PERIOD, HEXAPOD_LEGS, swing_ctr=HEXAPOD_SWING_CTR),
+            world,
+            "flat",
+            steps=320,
+            seed=0,
+        )
+    finally:
+        world.close()
+    gait = result.gait
+    assert not result.failed and not result.fallen
+    assert all(abs(f - 0.5) < 0.06 for f in gait.step_frequency.values()), gait.step_frequency
+    assert all(0.3 <= d <= 0.8 for d in gait.duty_factor.values()), gait.duty_factor
+    assert gait.tripod_index >= 0.7 and result.support >= 0.9
+    assert result.carried_distance > 0.5  # ul in 30 s: it walks, not only steps
+
+
+def test_a_high_lift_the_servos_cannot_complete_drags_the_fore_and_hind_feet():
+    """At the rail pattern's lift the fore and hind feet are not clear before they are
+    lowered again (1.2 rad/s servos), so they read as standing most of the cycle."""
+    world = make_world("hexapod")
+    try:
+        result = run_pattern(lambda t: tripod(t / PERIOD, HEXAPOD_LEGS), world, "flat", 320)
+    finally:
+        world.close()
+    duty = result.gait.duty_factor
+    assert max(duty["R3"], duty["L3"]) > 0.75
+    assert min(duty["R2"], duty["L2"]) < 0.55
 
 
 def test_foot_sensor_skipping_high_feet_reads_the_same_as_casting_every_ray(hexapod):
