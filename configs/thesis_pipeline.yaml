@@ -8,6 +8,8 @@ legs:
   middle: rail_middle.yaml
   hind: rail_hind.yaml
 leg_net: best-pruned.yaml    # each leg run's pruned best seeds the hexapod
+leg_motor_range:             # ... its CTr motor moved from the full range (a lift the 1.2 rad/s
+  CTr-motor: [-0.6, 0.0]     # servos cannot undo within a tripod's swing) onto -13..+20 deg
 hexapod: hexapod_thesis.yaml
 seed: 1                      # run seed of every stage
 evaluation:

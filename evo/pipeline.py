@@ -2,6 +2,7 @@
 coupling co-evolved from them, then the hexapod tested on flat and rough ground.
 
     DIR/legs/fore, legs/middle, legs/hind   the rail evolutions (ordinary run directories)
+    DIR/legs/<leg>/hexapod-leg.yaml         with leg_motor_range: the leg net edited for the hexapod
     DIR/hexapod.yaml                        the co-evolution config, seeded with the legs' nets
     DIR/hexapod/                            the co-evolution (best.yaml: the assembled hexapod)
     DIR/evaluation.csv                      one row per net, scenario and trial seed
@@ -26,11 +27,22 @@ from typing import Any
 import numpy as np
 import yaml
 
+from nets.edit import narrow_output
 from nets.errors import InputError
 from nets.files import write_atomic
+from nets.interface import LEG_MOTORS
+from nets.netfile import dumps_net, load_net
 
 LEGS = ("fore", "middle", "hind")
-PIPELINE_KEYS = {"ens3-pipeline", "legs", "leg_net", "hexapod", "evaluation", "seed"}
+PIPELINE_KEYS = {
+    "ens3-pipeline",
+    "legs",
+    "leg_net",
+    "leg_motor_range",
+    "hexapod",
+    "evaluation",
+    "seed",
+}
 EVALUATION_KEYS = {"scenarios", "steps", "warmup", "seeds"}
 
 
@@ -54,6 +66,10 @@ class Pipeline:
     hexapod: Path
     leg_net: str = "best-pruned.yaml"
     """Which net of each leg run seeds the co-evolution (best.yaml if it is missing)."""
+    leg_motor_range: dict[str, tuple[float, float]] = field(default_factory=dict)
+    """Motors of each leg net moved onto (low, high) before the hexapod stage
+    (:func:`nets.edit.narrow_output`): the rail legs' bistable full lift, which the servos
+    cannot undo within a tripod's swing (docs/thesis_method.md, section 5)."""
     seed: int | None = None
     """Run seed for every stage (None: each config's own)."""
     evaluation: Evaluation = field(default_factory=Evaluation)
@@ -90,9 +106,31 @@ def load_pipeline(path: str | Path) -> Pipeline:
         legs=configs,
         hexapod=hexapod,
         leg_net=leg_net,
+        leg_motor_range=_motor_ranges(data.get("leg_motor_range", {}), path),
         seed=seed,
         evaluation=_evaluation(data.get("evaluation", {}), path),
     )
+
+
+def _motor_ranges(data: Any, path: Path) -> dict[str, tuple[float, float]]:
+    expected = f"a mapping of leg motors ({', '.join(LEG_MOTORS)}) to [low, high]"
+    if not isinstance(data, dict) or set(data) - set(LEG_MOTORS):
+        raise InputError(f"expected {expected}", file=path, key="leg_motor_range")
+    ranges = {}
+    for motor, bounds in data.items():
+        if not (
+            isinstance(bounds, list)
+            and len(bounds) == 2
+            and all(isinstance(b, int | float) and not isinstance(b, bool) for b in bounds)
+            and -1.0 < bounds[0] < bounds[1] < 1.0
+        ):
+            raise InputError(
+                "expected [low, high] with -1 < low < high < 1",
+                file=path,
+                key=f"leg_motor_range.{motor}",
+            )
+        ranges[motor] = (float(bounds[0]), float(bounds[1]))
+    return ranges
 
 
 def _relative(config: Path, value: Any, key: str) -> Path:
@@ -177,9 +215,10 @@ def run_pipeline(
     for leg in LEGS:
         stage(f"{leg} leg", pipeline.legs[leg], out / "legs" / leg)
     leg_nets = {leg: _leg_net(out / "legs" / leg, pipeline.leg_net) for leg in LEGS}
+    hexapod_legs = {leg: _hexapod_leg(leg_nets[leg], pipeline.leg_motor_range) for leg in LEGS}
     hexapod_config = out / "hexapod.yaml"
     if not hexapod_config.is_file():
-        write_atomic(hexapod_config, _seeded_hexapod_config(pipeline.hexapod, leg_nets))
+        write_atomic(hexapod_config, _seeded_hexapod_config(pipeline.hexapod, hexapod_legs))
     stage("hexapod", hexapod_config, out / "hexapod")
     started = time.perf_counter()
     rows = evaluate_hexapod(out, pipeline.evaluation)
@@ -248,6 +287,19 @@ def _leg_net(run_dir: Path, name: str) -> Path:
     return net if net.is_file() else run_dir / "best.yaml"
 
 
+def _hexapod_leg(leg_net: Path, ranges: dict[str, tuple[float, float]]) -> Path:
+    """The leg net the hexapod stage starts from: the rail leg's, its motors moved onto
+    ``ranges`` (written beside it as hexapod-leg.yaml) if any are given."""
+    if not ranges:
+        return leg_net
+    net = load_net(leg_net)
+    for motor, (low, high) in ranges.items():
+        net = narrow_output(net, motor, low, high)
+    edited = leg_net.parent / "hexapod-leg.yaml"
+    write_atomic(edited, dumps_net(net))
+    return edited
+
+
 def _seeded_hexapod_config(template: Path, leg_nets: dict[str, Path]) -> str:
     """The co-evolution config ``template`` with the leg populations seeded by the legs'
     nets (the coupling seeds and everything else as written)."""
@@ -298,7 +350,7 @@ def evaluate_hexapod(out: Path, evaluation: Evaluation) -> list[HexapodTrial]:
     """The co-evolved hexapod and the same legs without coupling, on every scenario and
     trial seed; writes evaluation.csv and a footfall diagram per net and scenario."""
     from analysis.gait import plot_footfall
-    from nets import load_net, seed_net
+    from nets import seed_net
     from nets.connector import assemble
     from sim import make_world, run_trial
 

@@ -5,6 +5,7 @@ Evolution's variation operators and the connector are built from these.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from dataclasses import replace
 
@@ -111,3 +112,34 @@ def set_protected(net: Net, protected: bool = True) -> Net:
         neurons=tuple(replace(n, protected=protected) for n in net.neurons),
         synapses=tuple(replace(s, protected=protected) for s in net.synapses),
     )
+
+
+def narrow_output(net: Net, ref: int | str, low: float, high: float) -> Net:
+    """The output neuron ``ref`` moved onto [low, high] through a relay, its switching kept.
+
+    The output becomes a hidden neuron '<label>-drive' with every synapse, bias and
+    transfer it had; the output then follows it through one synapse, with gain and bias
+    chosen so that the drive's -1 and +1 give ``low`` and ``high``. The thesis edited
+    evolved nets by hand where a principle was found; this is the edit that gives a
+    bistable leg a lift its servos complete in a swing (docs/thesis_method.md, section 5).
+    The motor follows its drive one net step later."""
+    output = net.neuron(ref)
+    if output.role != "output":
+        raise InputError(f"neuron {ref!r} is {output.role}, expected an output neuron")
+    if not -1.0 < low < high < 1.0:
+        raise InputError(f"need -1 < low < high < 1 for a tanh output, got [{low}, {high}]")
+    a, b = math.atanh(low), math.atanh(high)
+    drive = next_id(net)
+    label = f"{output.label or output.id}-drive"
+
+    def moved(end: int) -> int:
+        return drive if end == output.id else end
+
+    neurons = tuple(
+        replace(n, bias=(a + b) / 2, transfer="tanh") if n.id == output.id else n
+        for n in net.neurons
+    ) + (Neuron(drive, "hidden", label, output.bias, output.transfer),)
+    synapses = tuple(
+        replace(s, source=moved(s.source), target=moved(s.target)) for s in net.synapses
+    ) + (Synapse(drive, output.id, (b - a) / 2),)
+    return replace(net, neurons=neurons, synapses=synapses)

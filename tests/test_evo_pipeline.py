@@ -13,6 +13,7 @@ from evo.pipeline import load_pipeline, run_pipeline
 from nets import InputError, load_net
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs"
+SEEDED = ("best-pruned.yaml", "hexapod-leg.yaml")
 
 
 def tiny_pipeline(folder: Path) -> Path:
@@ -47,8 +48,15 @@ def test_the_hexapod_is_co_evolved_from_the_legs_evolved_on_the_rail(finished):
     hexapod = yaml.safe_load((out / "hexapod.yaml").read_text())
     for leg in ("fore", "middle", "hind"):
         seeded = hexapod["coevolution"][leg]
-        assert seeded == [str((out / "legs" / leg / "best-pruned.yaml").resolve())]
+        assert seeded == [str((out / "legs" / leg / "hexapod-leg.yaml").resolve())]
         assert load_net(out / "legs" / leg / "best.yaml").meta["world"] == f"rail:{leg}"
+        # the shipped leg_motor_range: the rail leg's CTr motor follows its old self, now a
+        # hidden drive with every synapse the motor had, through one synapse onto [-0.6, 0]
+        rail, edited = (load_net(out / "legs" / leg / name) for name in SEEDED)
+        motor, drive = edited.neuron("CTr-motor"), edited.neuron("CTr-motor-drive")
+        assert [s.source for s in edited.synapses if s.target == motor.id] == [drive.id]
+        assert drive.bias == rail.neuron("CTr-motor").bias
+        assert len(edited.synapses) == len(rail.synapses) + 1
     assert load_net(out / "hexapod" / "best.yaml").meta["generation"] == 0
 
 
@@ -86,3 +94,27 @@ def test_a_pipeline_config_naming_a_missing_run_config_is_refused(tmp_path):
         (tmp_path / "busy").mkdir()
         (tmp_path / "busy" / "x").write_text("")
         run_pipeline(tiny_pipeline(tmp_path), tmp_path / "busy")
+
+
+@pytest.mark.parametrize(
+    ("value", "key"),
+    [
+        ({"CTr": [-0.6, 0.0]}, "leg_motor_range"),
+        ({"CTr-motor": [0.0, -0.6]}, "leg_motor_range.CTr-motor"),
+        ({"CTr-motor": [-1.0, 0.0]}, "leg_motor_range.CTr-motor"),
+        ({"CTr-motor": "low"}, "leg_motor_range.CTr-motor"),
+    ],
+)
+def test_a_leg_motor_range_that_is_no_motor_or_no_range_inside_tanh_is_refused(
+    tmp_path, value, key
+):
+    config = tiny_pipeline(tmp_path)
+    data = yaml.safe_load(config.read_text())
+    data["leg_motor_range"] = value
+    config.write_text(yaml.safe_dump(data))
+    with pytest.raises(InputError) as err:
+        load_pipeline(config)
+    assert err.value.key == key
+    data["leg_motor_range"] = {"CTr-motor": [-0.6, 0.0]}
+    config.write_text(yaml.safe_dump(data))
+    assert load_pipeline(config).leg_motor_range == {"CTr-motor": (-0.6, 0.0)}
